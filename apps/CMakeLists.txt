@@ -1,0 +1,8 @@
+add_executable(hydrobem hydrobem/main.cpp hydrobem/cli_common.cpp hydrobem/cmd_curve.cpp hydrobem/cmd_loads.cpp
+               hydrobem/cmd_import.cpp)
+target_link_libraries(hydrobem PRIVATE hydrobem::io CLI11::CLI11 OpenMP::OpenMP_CXX)
+
+if(HYDROBEM_BUILD_BENCH)
+  add_executable(hydrobem-bench bench/bench_steady.cpp)
+  target_link_libraries(hydrobem-bench PRIVATE hydrobem::io OpenMP::OpenMP_CXX)
+endif()

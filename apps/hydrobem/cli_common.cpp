@@ -1,0 +1,108 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <omp.h>
+
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/io/text.hpp"
+
+namespace hydrobem::cli {
+
+namespace {
+[[noreturn]] void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
+
+double number(std::string_view t, const std::string& option, const std::string& text) {
+  const auto v = io::parse_number(t);
+  if (!v) bad(option, "'" + std::string(t) + "' is not a finite number (in '" + text + "')");
+  return *v;
+}
+}  // namespace
+
+std::vector<double> parse_list(const std::string& text, const std::string& option) {
+  constexpr std::size_t max_values = 10'000'000;
+  if (text.find(':') != std::string::npos) {
+    const auto parts = io::tokens(text, ":");
+    if (parts.size() != 3 || text.front() == ':' || text.back() == ':')
+      bad(option, "a range is start:stop:step (got '" + text + "')");
+    const double a = number(parts[0], option, text), b = number(parts[1], option, text), h = number(parts[2], option, text);
+    if (!(h > 0.0)) bad(option, "the step of '" + text + "' must be > 0");
+    if (b < a) bad(option, "the stop of '" + text + "' must be >= its start");
+    const double n = std::floor((b - a) / h + 1e-9) + 1.0;
+    if (n > max_values) bad(option, "'" + text + "' has more than 10^7 values");
+    std::vector<double> v(static_cast<std::size_t>(n));
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = a + static_cast<double>(i) * h;
+    return v;
+  }
+  std::vector<double> v;
+  for (const auto t : io::tokens(text, ",")) v.push_back(number(t, option, text));
+  if (v.empty() || text.back() == ',' || text.front() == ',' || text.find(",,") != std::string::npos)
+    bad(option, "expected start:stop:step, a,b,c or one number (got '" + text + "')");
+  return v;
+}
+
+void ModelFlags::add_to(CLI::App& app) {
+  app.add_flag("--no-tip-loss", no_tip_loss, "Switch off Prandtl's tip loss");
+  app.add_flag("--no-hub-loss", no_hub_loss, "Switch off Prandtl's hub loss");
+  app.add_option("--high-induction", high_induction, "High-induction correction (model.md §3)")
+      ->check(CLI::IsMember({"buhl", "spera", "none"}))
+      ->default_str("buhl");
+  app.add_flag("--no-wake-rotation", no_wake_rotation, "Tangential induction a' = 0");
+  app.add_flag("--no-drag-in-induction", no_drag_in_induction, "Leave drag out of the induction factors");
+}
+
+BemOptions ModelFlags::options() const {
+  BemOptions o;
+  o.tip_loss = !no_tip_loss;
+  o.hub_loss = !no_hub_loss;
+  o.wake_rotation = !no_wake_rotation;
+  o.drag_in_induction = !no_drag_in_induction;
+  o.high_induction = high_induction == "spera" ? HighInduction::spera
+                     : high_induction == "none" ? HighInduction::none
+                                                : HighInduction::buhl;
+  return o;
+}
+
+LoadedRotor load_rotor(const std::string& path) {
+  LoadedRotor out{io::read_blade_file(path), {}};
+  out.rotor = make_rotor(out.file.blade);
+  return out;
+}
+
+void set_threads(int threads) {
+  if (threads < 0) bad("--threads", "must be >= 0 (got " + std::to_string(threads) + ")");
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+void require_range(double v, const std::string& option, double lo, double hi) {
+  if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+    std::ostringstream s;
+    s << "must lie within [" << lo << ", " << hi << "] (got " << v << ")";
+    bad(option, s.str());
+  }
+}
+
+}  // namespace hydrobem::cli
+
+#include <unistd.h>
+
+namespace hydrobem::cli {
+
+Progress::Progress(std::string label, std::size_t total, bool forced)
+    : label_(std::move(label)), total_(total), forced_(forced), tty_(::isatty(2)), start_(omp_get_wtime()) {}
+
+void Progress::update(std::size_t done) {
+  const double elapsed = omp_get_wtime() - start_;
+  if (!(forced_ || (tty_ && elapsed > 2.0))) return;
+  shown_ = true;
+  const double frac = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+  const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
+  std::fprintf(stderr, "%s%s: %5.1f %% (%zu/%zu points, %.1f s, about %.0f s left)%s", tty_ ? "\r" : "",
+               label_.c_str(), 100.0 * frac, done, total_, elapsed, eta, tty_ ? "" : "\n");
+  std::fflush(stderr);
+}
+
+void Progress::finish() {
+  if (shown_ && tty_) std::fputc('\n', stderr);
+}
+
+}  // namespace hydrobem::cli

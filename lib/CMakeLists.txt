@@ -1,0 +1,23 @@
+# One target per layer, dependencies pointing one way (style.md):
+# core ← polar, geometry ← inflow ← bem ← io ← apps.
+function(hydrobem_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(hydrobem_${name} STATIC ${L_SOURCES})
+  add_library(hydrobem::${name} ALIAS hydrobem_${name})
+  target_include_directories(hydrobem_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(hydrobem_${name} PUBLIC ${L_DEPS} PRIVATE ${L_PRIVATE_DEPS})
+endfunction()
+
+hydrobem_layer(core SOURCES hydrobem/core/error.cpp)
+hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp
+               DEPS hydrobem::core)
+hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
+add_library(hydrobem_inflow INTERFACE)
+add_library(hydrobem::inflow ALIAS hydrobem_inflow)
+target_include_directories(hydrobem_inflow INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hydrobem_inflow INTERFACE hydrobem::geometry)
+hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp DEPS hydrobem::inflow)
+hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
+               hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
+               hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
+               DEPS hydrobem::bem nlohmann_json::nlohmann_json)

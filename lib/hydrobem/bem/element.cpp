@@ -1,0 +1,162 @@
+#include "hydrobem/bem/element.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hydrobem/core/brent.hpp"
+#include "hydrobem/core/constants.hpp"
+
+namespace hydrobem {
+
+BladeSection section(const Rotor& rotor, std::size_t i, double pitch) {
+  const Element& e = rotor.elements[i];
+  return {e.r, e.chord, e.twist + pitch, rotor.blades, rotor.tip_radius, rotor.hub_radius, &e.polar};
+}
+
+namespace {
+
+// Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17.
+inline double prandtl(double x) { return x > 40.0 ? 1.0 : (2.0 / pi) * std::acos(std::exp(-x)); }
+
+// F = 0 exactly: an element at the tip (or hub) with that loss on carries no load.
+bool unloaded(const BladeSection& s, const BemOptions& o) {
+  return (o.tip_loss && s.r >= s.tip_radius) || (o.hub_loss && s.r <= s.hub_radius);
+}
+
+inline double reynolds(const BladeSection& s, double w, const Fluid& f) { return w * s.chord / f.kinematic_viscosity; }
+
+ElementState state_from(const BladeSection& s, LocalInflow v, const Induction& in, double re, const Fluid& fluid,
+                        ElementStatus status) {
+  ElementState st;
+  st.a = in.a;
+  st.ap = in.ap;
+  st.phi = in.phi;
+  st.alpha = in.alpha;
+  st.cl = in.cl;
+  st.cd = in.cd;
+  st.F = in.F;
+  st.re = re;
+  const double wx = v.vx * (1.0 - in.a), wy = v.vy * (1.0 + in.ap);
+  st.inflow_speed = std::sqrt(wx * wx + wy * wy);
+  const double q = 0.5 * fluid.density * st.inflow_speed * st.inflow_speed * s.chord;
+  const double sp = std::sin(in.phi), cp = std::cos(in.phi);
+  st.normal_force = (in.cl * cp + in.cd * sp) * q;
+  st.tangential_force = (in.cl * sp - in.cd * cp) * q;
+  st.status = status;
+  return st;
+}
+
+// Induction-free state at the geometric inflow angle (no flow, unloaded or unsolved elements).
+Induction geometric(const BladeSection& s, LocalInflow v, double re, double F) {
+  Induction in;
+  in.phi = std::atan2(v.vx, v.vy);
+  in.alpha = in.phi - s.theta;
+  s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
+  in.F = F;
+  return in;
+}
+
+}  // namespace
+
+double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o) {
+  const double sp = std::fabs(sin_phi);
+  double F = 1.0;
+  if (o.tip_loss) F *= prandtl(s.blades * (s.tip_radius - s.r) / (2.0 * s.r * sp));
+  if (o.hub_loss && s.hub_radius > 0.0) F *= prandtl(s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius * sp));
+  return F;
+}
+
+double axial_induction(double k, double F, const BemOptions& o) {
+  switch (o.high_induction) {
+    case HighInduction::none:
+      return k / (1.0 + k);
+    case HighInduction::buhl: {  // model.md §3, Buhl (2005)
+      if (k <= 2.0 / 3.0) return k / (1.0 + k);
+      const double g1 = 2.0 * F * k - (10.0 / 9.0 - F);
+      const double g2 = 2.0 * F * k - F * (4.0 / 3.0 - F);
+      const double g3 = 2.0 * F * k - (25.0 / 9.0 - 2.0 * F);
+      if (std::fabs(g3) < 1e-6) return 1.0 - 1.0 / (2.0 * std::sqrt(g2));
+      return (g1 - std::sqrt(g2)) / g3;
+    }
+    case HighInduction::spera: {  // model.md §3, Spera with a_c (seed thesis eq. 13)
+      const double a = k / (1.0 + k), ac = o.spera_ac;
+      if (a <= ac) return a;
+      const double b = 2.0 * k + 1.0 - 2.0 * ac;
+      return (b - std::sqrt(b * b - 4.0 * k * (k - ac * ac))) / (2.0 * k);
+    }
+  }
+  return k / (1.0 + k);
+}
+
+Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o) {
+  Induction in;
+  in.phi = phi;
+  in.alpha = phi - s.theta;
+  s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
+  const double sp = std::sin(phi), cp = std::cos(phi);
+  const double cd_i = o.drag_in_induction ? in.cd : 0.0;
+  const double cn = in.cl * cp + cd_i * sp, ct = in.cl * sp - cd_i * cp;
+  // A floor keeps k finite an ulp away from the tip, where acos(exp(−x)) rounds to 0.
+  in.F = std::max(loss_factor(s, sp, o), 1e-12);
+  const double sigma_p = s.blades * s.chord / (2.0 * pi * s.r);
+  in.k = sigma_p * cn / (4.0 * in.F * sp * sp);
+  in.kp = o.wake_rotation ? sigma_p * ct / (4.0 * in.F * sp * cp) : 0.0;
+  in.ap = in.kp / (1.0 - in.kp);
+  const double inv_lambda_r = v.vx / v.vy;
+  if (phi > 0.0) {  // momentum / windmill region
+    in.a = axial_induction(in.k, in.F, o);
+    in.residual = sp / (1.0 - in.a) - cp * (1.0 - in.kp) * inv_lambda_r;
+  } else {  // propeller brake: a = k/(k − 1); written without the division so it stays continuous
+    in.a = in.k > 1.0 ? in.k / (in.k - 1.0) : 0.0;
+    in.residual = sp * (1.0 - in.k) - cp * (1.0 - in.kp) * inv_lambda_r;
+  }
+  return in;
+}
+
+ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o) {
+  const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
+  if (v.vx < 0.0 || v.vy < 0.0)
+    return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::reverse_flow);
+  if (v.vx == 0.0 && v.vy == 0.0) return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::no_flow);
+  if (unloaded(s, o)) {
+    ElementState st = state_from(s, v, geometric(s, v, re, 0.0), re, fluid, ElementStatus::unloaded);
+    st.normal_force = st.tangential_force = 0.0;
+    return st;
+  }
+  if (v.vx == 0.0) {  // spinning in still water: φ = 0, nothing to induce
+    return state_from(s, v, geometric(s, v, re, loss_factor(s, 0.0, o)), re, fluid, ElementStatus::converged);
+  }
+  if (v.vy == 0.0) {  // parked: φ = π/2 closed form, k from drag only (cos φ = 0), no wake rotation
+    Induction in = geometric(s, v, re, loss_factor(s, 1.0, o));
+    const double sigma_p = s.blades * s.chord / (2.0 * pi * s.r);
+    in.k = sigma_p * (o.drag_in_induction ? in.cd : 0.0) / (4.0 * in.F);
+    in.a = axial_induction(in.k, in.F, o);
+    return state_from(s, v, in, re, fluid, ElementStatus::converged);
+  }
+
+  const auto R = [&](double phi) { return evaluate(s, v, phi, re, o).residual; };
+  constexpr double eps = 1e-6;
+  // Ning's brackets, in order (model.md §3).
+  const double brackets[3][2] = {{eps, 0.5 * pi}, {-0.25 * pi, -eps}, {0.5 * pi, pi - eps}};
+  for (const auto& br : brackets) {
+    const double fa = R(br[0]), fb = R(br[1]);
+    if ((fa > 0.0) == (fb > 0.0) && fa != 0.0 && fb != 0.0) continue;
+    const RootResult root = brent(R, br[0], br[1], fa, fb, o.phi_tolerance);
+    const Induction in = evaluate(s, v, root.x, re, o);
+    return state_from(s, v, in, re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+  }
+  return state_from(s, v, geometric(s, v, re, loss_factor(s, 1.0, o)), re, fluid, ElementStatus::no_bracket);
+}
+
+ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid) {
+  Induction in;
+  in.a = a;
+  in.ap = ap;
+  in.phi = std::atan2(v.vx * (1.0 - a), v.vy * (1.0 + ap));
+  in.alpha = in.phi - s.theta;
+  const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
+  s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
+  return state_from(s, v, in, re, fluid, ElementStatus::converged);
+}
+
+}  // namespace hydrobem

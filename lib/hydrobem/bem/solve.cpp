@@ -1,0 +1,46 @@
+#include "hydrobem/bem/solve.hpp"
+
+#include <cmath>
+
+#include "hydrobem/bem/integrate.hpp"
+#include "hydrobem/core/constants.hpp"
+
+namespace hydrobem {
+
+LocalInflow axial_inflow(const Rotor& rotor, std::size_t i, const OperatingPoint& op) {
+  // Precone Λ (CCBlade's convention): the blade normal sees U cos Λ, the element moves at Ω r cos Λ.
+  const double c = std::cos(rotor.precone);
+  return {op.speed * c, op.omega * rotor.elements[i].r * c};
+}
+
+std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
+                                         const BemOptions& options) {
+  std::vector<ElementState> out(rotor.elements.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = solve_element(section(rotor, i, op.pitch), axial_inflow(rotor, i, op), fluid, options);
+  return out;
+}
+
+RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
+                           const std::vector<ElementState>& el) {
+  RotorPerformance p;
+  const double c = std::cos(rotor.precone);
+  const double B = rotor.blades;
+  p.thrust = B * c * span_integral(rotor, [&](std::size_t i) { return el[i].normal_force; });
+  p.torque = B * c * span_integral(rotor, [&](std::size_t i) { return el[i].tangential_force * rotor.elements[i].r; });
+  p.power = p.torque * op.omega;
+  for (const auto& e : el) p.unconverged_elements += e.converged() ? 0 : 1;
+
+  const double R = rotor.disc_radius();
+  const double U = op.speed;
+  p.tsr = U > 0.0 ? op.omega * R / U : 0.0;
+  if (U > 0.0) {
+    const double q = 0.5 * fluid.density * pi * R * R * U * U;
+    p.ct = p.thrust / q;
+    p.cq = p.torque / (q * R);
+    p.cp = p.power / (q * U);
+  }
+  return p;
+}
+
+}  // namespace hydrobem

@@ -1,0 +1,47 @@
+#pragma once
+// Errors that reach the user. Only io and validate() throw InputError; the CLI maps it to exit code 2.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hydrobem {
+
+// One violated rule: where (file, JSON pointer or line) and what.
+struct Problem {
+  std::string where;    // e.g. "/stations/3/chord_m" or "line 42"
+  std::string message;  // e.g. "must be > 0 (got -1.2)"
+};
+
+// Every problem found in one input, collected before reporting (style.md, "Errors").
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::vector<Problem> problems);
+  InputError(std::string file, std::string where, std::string message)
+      : InputError(std::move(file), {Problem{std::move(where), std::move(message)}}) {}
+
+  const std::string& file() const { return file_; }
+  const std::vector<Problem>& problems() const { return problems_; }
+
+ private:
+  std::string file_;
+  std::vector<Problem> problems_;
+};
+
+// Collects problems while parsing or validating; throws once at the end.
+class Problems {
+ public:
+  void add(std::string where, std::string message) {
+    list_.push_back({std::move(where), std::move(message)});
+  }
+  void append(const std::vector<Problem>& more) { list_.insert(list_.end(), more.begin(), more.end()); }
+  bool empty() const { return list_.empty(); }
+  const std::vector<Problem>& list() const { return list_; }
+  void throw_if_any(const std::string& file) const {
+    if (!list_.empty()) throw InputError(file, list_);
+  }
+
+ private:
+  std::vector<Problem> list_;
+};
+
+}  // namespace hydrobem

@@ -1,0 +1,45 @@
+#include "hydrobem/geometry/blade.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace hydrobem {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+std::vector<Problem> validate(const Blade& b) {
+  std::vector<Problem> p;
+  const auto bad = [&](std::string where, std::string rule, double got) {
+    p.push_back({std::move(where), rule + " (got " + fmt(got) + ")"});
+  };
+  if (b.blades < 1) bad("/rotor/blades", "must be >= 1", b.blades);
+  if (!(b.hub_radius >= 0.0)) bad("/rotor/hub_radius_m", "must be >= 0", b.hub_radius);
+  if (!(b.tip_radius > b.hub_radius)) bad("/rotor/tip_radius_m", "must be > hub_radius_m = " + fmt(b.hub_radius), b.tip_radius);
+  if (!(std::fabs(b.precone) < 0.5 * M_PI)) bad("/rotor/precone_deg", "must lie within (-90, 90)", b.precone * 180 / M_PI);
+  if (!(std::fabs(b.tilt) < 0.5 * M_PI)) bad("/rotor/tilt_deg", "must lie within (-90, 90)", b.tilt * 180 / M_PI);
+  if (b.stations.empty()) p.push_back({"/stations", "at least one station is required"});
+  for (std::size_t i = 0; i < b.stations.size(); ++i) {
+    const auto& s = b.stations[i];
+    const std::string at = "/stations/" + std::to_string(i);
+    if (!(s.r >= b.hub_radius && s.r <= b.tip_radius))
+      bad(at + "/r_m", "must lie within [hub_radius_m, tip_radius_m] = [" + fmt(b.hub_radius) + ", " + fmt(b.tip_radius) + "]", s.r);
+    if (i > 0 && !(s.r > b.stations[i - 1].r)) bad(at + "/r_m", "must be strictly increasing", s.r);
+    if (!(s.chord > 0.0)) bad(at + "/chord_m", "must be > 0", s.chord);
+    if (!std::isfinite(s.twist)) p.push_back({at + "/twist_deg", "must be finite"});
+    if (s.airfoil >= b.airfoils.size()) p.push_back({at + "/airfoil", "names no airfoil"});
+  }
+  if (b.elements) {
+    if (b.elements->count < 1 || b.elements->count > 10000) bad("/elements/count", "must lie within [1, 10000]", b.elements->count);
+    if (b.stations.size() < 2 && !b.stations.empty())
+      p.push_back({"/elements", "interpolated elements need at least 2 stations"});
+  }
+  return p;
+}
+
+}  // namespace hydrobem

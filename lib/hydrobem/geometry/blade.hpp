@@ -1,0 +1,42 @@
+#pragma once
+// A blade as its file describes it: stations along the span and the airfoils they name.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/polar/polar.hpp"
+
+namespace hydrobem {
+
+struct Station {
+  double r = 0.0;      // m from the rotor axis, along the blade
+  double chord = 0.0;  // m
+  double twist = 0.0;  // rad, positive reduces α (model.md §3)
+  std::size_t airfoil = 0;  // index into Blade::airfoils
+};
+
+enum class Spacing { uniform, cosine };
+
+// Analysis elements distinct from the stations (model.md §2): chord and twist interpolated, polars blended.
+struct ElementSpec {
+  int count = 40;
+  Spacing spacing = Spacing::uniform;
+};
+
+struct Blade {
+  int blades = 3;
+  double tip_radius = 0.0;  // m
+  double hub_radius = 0.0;  // m
+  double precone = 0.0;     // rad
+  double tilt = 0.0;        // rad
+  std::vector<Station> stations;
+  std::vector<Polar> airfoils;
+  std::optional<ElementSpec> elements;  // none: the stations are the elements
+};
+
+// Every violated rule, each naming its field as a JSON pointer of the blade-file schema.
+std::vector<Problem> validate(const Blade& blade);
+
+}  // namespace hydrobem

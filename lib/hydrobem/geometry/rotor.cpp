@@ -1,0 +1,71 @@
+#include "hydrobem/geometry/rotor.hpp"
+
+#include <cmath>
+
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/interp.hpp"
+
+namespace hydrobem {
+
+double Rotor::disc_radius() const { return tip_radius * std::cos(precone); }
+
+namespace {
+
+std::vector<double> column(const Blade& b, double Station::*field) {
+  std::vector<double> v;
+  v.reserve(b.stations.size());
+  for (const auto& s : b.stations) v.push_back(s.*field);
+  return v;
+}
+
+// Element centres of `count` annuli between hub and tip.
+std::vector<double> element_radii(const Blade& b, const ElementSpec& spec) {
+  std::vector<double> r(spec.count);
+  const double h = b.hub_radius, R = b.tip_radius;
+  for (int i = 0; i < spec.count; ++i) {
+    const double u = (i + 0.5) / spec.count;  // annulus centre in [0, 1]
+    const double s = spec.spacing == Spacing::uniform ? u : 0.5 * (1.0 - std::cos(pi * u));
+    r[i] = h + (R - h) * s;
+  }
+  return r;
+}
+
+}  // namespace
+
+double chord_at(const Blade& b, double r) {
+  return interp_linear(column(b, &Station::r), column(b, &Station::chord), r);
+}
+
+Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
+  Rotor rotor;
+  rotor.blades = b.blades;
+  rotor.tip_radius = b.tip_radius;
+  rotor.hub_radius = b.hub_radius;
+  rotor.precone = b.precone;
+
+  // 360° extension where a table stops short (model.md §2); AR = R / c(0.75 R) by default.
+  ViternaOptions vo = viterna ? *viterna : ViternaOptions{};
+  if (!viterna) vo.aspect_ratio = b.tip_radius / chord_at(b, 0.75 * b.tip_radius);
+  std::vector<Polar> polars = b.airfoils;
+  for (auto& p : polars)
+    for (auto& t : p.tables)
+      if (!covers_360(t)) t = extend_360(t, vo);
+
+  if (!b.elements) {
+    for (const auto& s : b.stations)
+      rotor.elements.push_back({s.r, s.chord, s.twist, ElementPolar::from(polars[s.airfoil])});
+    return rotor;
+  }
+  const auto rs = column(b, &Station::r), cs = column(b, &Station::chord), ts = column(b, &Station::twist);
+  for (double r : element_radii(b, *b.elements)) {
+    const Segment seg = locate(rs, r);
+    const auto& s0 = b.stations[seg.i];
+    const auto& s1 = b.stations[seg.i + 1];
+    const double w = (s0.airfoil == s1.airfoil) ? 0.0 : seg.t;
+    rotor.elements.push_back({r, lerp_at(cs, seg), lerp_at(ts, seg),
+                              ElementPolar::blend(polars[s0.airfoil], polars[s1.airfoil], w)});
+  }
+  return rotor;
+}
+
+}  // namespace hydrobem

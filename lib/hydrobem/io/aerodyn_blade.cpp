@@ -1,0 +1,67 @@
+#include "hydrobem/io/aerodyn_blade.hpp"
+
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/io/text.hpp"
+
+namespace hydrobem::io {
+
+std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
+  const auto lines = split_lines(read_text_file(path));
+  // "N  NumBlNds ..." then a column-name line, a units line and N rows.
+  std::size_t li = 0;
+  int n = -1;
+  for (; li < lines.size(); ++li) {
+    const auto t = tokens(lines[li]);
+    if (t.size() >= 2 && lower(t[1]) == "numblnds") {
+      const auto v = parse_number(t[0]);
+      if (!v || *v < 1 || *v != static_cast<int>(*v))
+        throw InputError(path, "line " + std::to_string(li + 1), "NumBlNds must be an integer >= 1");
+      n = static_cast<int>(*v);
+      ++li;
+      break;
+    }
+  }
+  if (n < 0) throw InputError(path, "", "keyword NumBlNds not found (is this an AeroDyn v15 blade file?)");
+  if (li >= lines.size()) throw InputError(path, "line " + std::to_string(li), "missing the column-name line");
+  const auto names = tokens(lines[li]);
+  int c_span = -1, c_twist = -1, c_chord = -1, c_af = -1;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string nm = lower(names[i]);
+    if (nm == "blspn") c_span = static_cast<int>(i);
+    else if (nm == "bltwist") c_twist = static_cast<int>(i);
+    else if (nm == "blchord") c_chord = static_cast<int>(i);
+    else if (nm == "blafid") c_af = static_cast<int>(i);
+  }
+  if (c_span < 0 || c_twist < 0 || c_chord < 0 || c_af < 0)
+    throw InputError(path, "line " + std::to_string(li + 1), "expected columns BlSpn, BlTwist, BlChord and BlAFID");
+  li += 2;  // names and units
+  Problems p;
+  std::vector<AeroDynNode> nodes;
+  for (int k = 0; k < n; ++k, ++li) {
+    const std::string where = "line " + std::to_string(li + 1);
+    if (li >= lines.size()) {
+      p.add(where, "file ends after " + std::to_string(k) + " of NumBlNds = " + std::to_string(n) + " nodes");
+      break;
+    }
+    const auto t = tokens(lines[li]);
+    const auto num = [&](int c, const char* name) {
+      const auto v = c < static_cast<int>(t.size()) ? parse_number(t[c]) : std::nullopt;
+      if (!v) p.add(where, std::string(name) + " is missing or not a finite number");
+      return v.value_or(0.0);
+    };
+    AeroDynNode node;
+    node.span = num(c_span, "BlSpn");
+    node.twist = num(c_twist, "BlTwist") * deg;
+    node.chord = num(c_chord, "BlChord");
+    const double af = num(c_af, "BlAFID");
+    if (af < 1 || af != static_cast<int>(af)) p.add(where, "BlAFID must be an integer >= 1");
+    node.airfoil_id = static_cast<int>(af);
+    node.line = static_cast<int>(li + 1);
+    nodes.push_back(node);
+  }
+  p.throw_if_any(path);
+  return nodes;
+}
+
+}  // namespace hydrobem::io

@@ -1,0 +1,203 @@
+#include "hydrobem/io/blade_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/json_object.hpp"
+
+namespace hydrobem::io {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+void read_fluid(JsonObject& f, Fluid& fluid, Problems& p) {
+  const auto positive = [&](const char* key, double& field, bool allow_zero) {
+    if (const auto v = f.number(key, false)) {
+      if (allow_zero ? *v < 0.0 : *v <= 0.0)
+        p.add(f.at(key), std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + " (got " + json(*v).dump() + ")");
+      field = *v;
+    }
+  };
+  positive("density_kgpm3", fluid.density, false);
+  positive("kinematic_viscosity_m2ps", fluid.kinematic_viscosity, false);
+  positive("vapor_pressure_Pa", fluid.vapor_pressure, true);
+  positive("atmospheric_pressure_Pa", fluid.atmospheric_pressure, true);
+  positive("gravity_mps2", fluid.gravity, false);
+  f.reject_unknown();
+}
+
+PolarColumns read_columns(JsonObject& c) {
+  PolarColumns cols{0, 0, 0, 0, 0};
+  const auto col = [&](const char* key, int& field, bool required) {
+    if (const auto v = c.integer(key, required)) {
+      if (*v < (required ? 1 : 0) || *v > 100) c.problems().add(c.at(key), "must be a column number in [1, 100] (0: absent)");
+      field = *v;
+    }
+  };
+  col("alpha", cols.alpha, true);
+  col("cl", cols.cl, true);
+  col("cd", cols.cd, true);
+  col("cm", cols.cm, false);
+  col("cp_min", cols.cp_min, false);
+  c.reject_unknown();
+  return cols;
+}
+
+}  // namespace
+
+BladeFile read_blade_file(const std::string& path) {
+  const json j = parse_json_file(path);
+  Problems p;
+  BladeFile bf;
+  Blade& b = bf.blade;
+  JsonObject root(j, "", p);
+  if (const auto v = root.integer("schema_version", true); v && *v != 1)
+    p.add("/schema_version", "must be 1 (got " + std::to_string(*v) + ")");
+  bf.name = root.string("name", true).value_or("");
+  bf.source = root.string("source", false).value_or("");
+
+  if (const json* f = root.member("fluid", false)) {
+    JsonObject fo(*f, "/fluid", p);
+    read_fluid(fo, bf.fluid, p);
+  }
+  if (const json* r = root.member("rotor", true)) {
+    JsonObject ro(*r, "/rotor", p);
+    b.blades = ro.integer("blades", true).value_or(1);
+    b.tip_radius = ro.number("tip_radius_m", true).value_or(NAN);
+    b.hub_radius = ro.number("hub_radius_m", true).value_or(NAN);
+    b.precone = ro.number("precone_deg", false).value_or(0.0) * deg;
+    b.tilt = ro.number("tilt_deg", false).value_or(0.0) * deg;
+    bf.site.hub_depth = ro.number("hub_depth_m", false);
+    bf.site.water_depth = ro.number("water_depth_m", false);
+    ro.reject_unknown();
+    if (bf.site.hub_depth && *bf.site.hub_depth < 0.0) p.add("/rotor/hub_depth_m", "must be >= 0");
+    if (bf.site.water_depth && bf.site.hub_depth && !(*bf.site.water_depth > *bf.site.hub_depth))
+      p.add("/rotor/water_depth_m", "must be > hub_depth_m");
+    if (std::isfinite(b.tilt) && b.tilt != 0.0)
+      p.add("/rotor/tilt_deg", "a tilted rotor needs the off-axis solver, which this version does not have: use 0");
+  }
+
+  // Airfoils first, so that stations can refer to them by name.
+  std::map<std::string, std::size_t> airfoil_index;
+  if (const json* a = root.member("airfoils", true)) {
+    JsonObject ao(*a, "/airfoils", p);
+    if (ao.valid()) {
+      if (a->empty()) p.add("/airfoils", "at least one airfoil is required");
+      for (auto it = a->begin(); it != a->end(); ++it) {
+        JsonObject entry(it.value(), ao.at(it.key()), p);
+        ao.member(it.key(), false);
+        AirfoilRef ref;
+        ref.name = it.key();
+        ref.file = entry.string("file", true).value_or("");
+        if (const json* c = entry.member("columns", false)) {
+          JsonObject co(*c, entry.at("columns"), p);
+          ref.read.columns = read_columns(co);
+        }
+        entry.reject_unknown();
+        airfoil_index[ref.name] = bf.airfoils.size();
+        bf.airfoils.push_back(std::move(ref));
+      }
+    }
+  }
+
+  if (const json* s = root.member("stations", true)) {
+    if (!s->is_array()) p.add("/stations", "must be an array of stations");
+    else
+      for (std::size_t i = 0; i < s->size(); ++i) {
+        JsonObject so((*s)[i], "/stations/" + std::to_string(i), p);
+        Station st;
+        st.r = so.number("r_m", true).value_or(NAN);
+        st.chord = so.number("chord_m", true).value_or(NAN);
+        st.twist = so.number("twist_deg", true).value_or(0.0) * deg;
+        const auto name = so.string("airfoil", true);
+        st.airfoil = 0;  // an unknown name is reported here, once
+        if (name) {
+          const auto it = airfoil_index.find(*name);
+          if (it != airfoil_index.end()) st.airfoil = it->second;
+          else {
+            std::string known;
+            for (const auto& [k, v] : airfoil_index) known += (known.empty() ? "" : ", ") + k;
+            p.add(so.at("airfoil"), "unknown airfoil '" + *name + "' (defined: " + known + ")");
+          }
+        }
+        so.reject_unknown();
+        b.stations.push_back(st);
+      }
+  }
+
+  if (const json* e = root.member("elements", false)) {
+    JsonObject eo(*e, "/elements", p);
+    ElementSpec spec;
+    spec.count = eo.integer("count", true).value_or(1);
+    if (const auto sp = eo.string("spacing", false)) {
+      if (*sp == "uniform") spec.spacing = Spacing::uniform;
+      else if (*sp == "cosine") spec.spacing = Spacing::cosine;
+      else p.add("/elements/spacing", "must be \"uniform\" or \"cosine\" (got \"" + *sp + "\")");
+    }
+    eo.reject_unknown();
+    b.elements = spec;
+  }
+  root.reject_unknown();
+  p.throw_if_any(path);
+
+  // Rules on the assembled blade (airfoils stand in by name until their polars are read).
+  for (const auto& ref : bf.airfoils) b.airfoils.push_back(Polar{ref.name, {}});
+  p.append(validate(b));
+  p.throw_if_any(path);
+
+  // Polars, resolved relative to the blade file.
+  const fs::path dir = fs::path(path).parent_path();
+  for (std::size_t i = 0; i < bf.airfoils.size(); ++i) {
+    const auto& ref = bf.airfoils[i];
+    const fs::path file = dir / ref.file;
+    if (!fs::is_regular_file(file))
+      throw InputError(path, pointer_join("/airfoils", ref.name) + "/file", "no such polar file '" + file.string() + "'");
+    b.airfoils[i] = read_polar(file.string(), ref.read);
+    b.airfoils[i].name = ref.name;
+  }
+  return bf;
+}
+
+std::string blade_file_json(const BladeFile& bf) {
+  const Blade& b = bf.blade;
+  nlohmann::ordered_json j;
+  j["schema_version"] = 1;
+  j["name"] = bf.name;
+  if (!bf.source.empty()) j["source"] = bf.source;
+  j["fluid"] = {{"density_kgpm3", bf.fluid.density},
+                {"kinematic_viscosity_m2ps", bf.fluid.kinematic_viscosity},
+                {"vapor_pressure_Pa", bf.fluid.vapor_pressure},
+                {"atmospheric_pressure_Pa", bf.fluid.atmospheric_pressure},
+                {"gravity_mps2", bf.fluid.gravity}};
+  nlohmann::ordered_json rotor = {{"blades", b.blades},
+                {"tip_radius_m", b.tip_radius},
+                {"hub_radius_m", b.hub_radius},
+                {"precone_deg", b.precone / deg},
+                {"tilt_deg", b.tilt / deg}};
+  if (bf.site.hub_depth) rotor["hub_depth_m"] = *bf.site.hub_depth;
+  if (bf.site.water_depth) rotor["water_depth_m"] = *bf.site.water_depth;
+  j["rotor"] = rotor;
+  auto stations = nlohmann::ordered_json::array();
+  for (const auto& s : b.stations)
+    stations.push_back({{"r_m", s.r}, {"chord_m", s.chord}, {"twist_deg", s.twist / deg}, {"airfoil", bf.airfoils[s.airfoil].name}});
+  j["stations"] = stations;
+  auto airfoils = nlohmann::ordered_json::object();
+  for (const auto& a : bf.airfoils) {
+    nlohmann::ordered_json entry = {{"file", a.file}};
+    if (a.read.columns) {
+      const auto& c = *a.read.columns;
+      entry["columns"] = {{"alpha", c.alpha}, {"cl", c.cl}, {"cd", c.cd}, {"cm", c.cm}, {"cp_min", c.cp_min}};
+    }
+    airfoils[a.name] = entry;
+  }
+  j["airfoils"] = airfoils;
+  if (b.elements)
+    j["elements"] = {{"count", b.elements->count}, {"spacing", b.elements->spacing == Spacing::uniform ? "uniform" : "cosine"}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace hydrobem::io

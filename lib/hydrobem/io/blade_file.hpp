@@ -1,0 +1,32 @@
+#pragma once
+// The blade file (JSON, schema_version 1): rotor, stations, airfoils, optional elements, fluid and site.
+#include <string>
+#include <vector>
+
+#include "hydrobem/geometry/blade.hpp"
+#include "hydrobem/inflow/fluid.hpp"
+#include "hydrobem/io/polar_file.hpp"
+
+namespace hydrobem::io {
+
+struct AirfoilRef {
+  std::string name;
+  std::string file;  // as written in the blade file (relative to it)
+  PolarReadOptions read;
+};
+
+struct BladeFile {
+  std::string name, source;
+  Blade blade;
+  Fluid fluid;
+  Site site;
+  std::vector<AirfoilRef> airfoils;  // parallel to blade.airfoils
+};
+
+// Parses, validates (every problem collected) and loads the polars it names.
+BladeFile read_blade_file(const std::string& path);
+
+// Writes a blade file whose airfoil paths are `airfoils[i].file` (relative to the output).
+std::string blade_file_json(const BladeFile& bf);
+
+}  // namespace hydrobem::io

@@ -1,0 +1,117 @@
+#include "hydrobem/io/json_object.hpp"
+
+#include <cmath>
+
+#include "hydrobem/io/text.hpp"
+
+namespace hydrobem::io {
+
+using nlohmann::json;
+
+std::string pointer_join(const std::string& base, const std::string& key) {
+  std::string k;
+  for (char c : key) {  // RFC 6901 escapes
+    if (c == '~') k += "~0";
+    else if (c == '/') k += "~1";
+    else k += c;
+  }
+  return base + "/" + k;
+}
+
+namespace {
+std::string type_name(const json& j) { return j.type_name(); }
+}  // namespace
+
+JsonObject::JsonObject(const json& j, std::string pointer, Problems& problems)
+    : pointer_(std::move(pointer)), problems_(problems) {
+  if (!j.is_object()) {
+    problems_.add(pointer_.empty() ? "/" : pointer_, "must be an object (got " + type_name(j) + ")");
+    return;
+  }
+  json_ = &j;
+}
+
+const json* JsonObject::member(const std::string& key, bool required) {
+  if (!json_) return nullptr;
+  known_.insert(key);
+  const auto it = json_->find(key);
+  if (it == json_->end()) {
+    if (required) problems_.add(at(key), "is required");
+    return nullptr;
+  }
+  return &*it;
+}
+
+std::optional<double> json_number(const json& j, const std::string& where, Problems& problems) {
+  if (!j.is_number()) {
+    problems.add(where, "must be a number (got " + type_name(j) + ")");
+    return std::nullopt;
+  }
+  const double v = j.get<double>();
+  if (!std::isfinite(v)) {
+    problems.add(where, "must be finite");
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> JsonObject::number(const std::string& key, bool required) {
+  const json* m = member(key, required);
+  return m ? json_number(*m, at(key), problems_) : std::nullopt;
+}
+
+std::optional<int> JsonObject::integer(const std::string& key, bool required) {
+  const json* m = member(key, required);
+  if (!m) return std::nullopt;
+  if (!m->is_number_integer()) {
+    problems_.add(at(key), "must be an integer (got " + (m->is_number() ? m->dump() : type_name(*m)) + ")");
+    return std::nullopt;
+  }
+  const auto v = m->get<long long>();
+  if (v < -1000000000LL || v > 1000000000LL) {
+    problems_.add(at(key), "is out of range (got " + m->dump() + ")");
+    return std::nullopt;
+  }
+  return static_cast<int>(v);
+}
+
+std::optional<std::string> JsonObject::string(const std::string& key, bool required) {
+  const json* m = member(key, required);
+  if (!m) return std::nullopt;
+  if (!m->is_string()) {
+    problems_.add(at(key), "must be a string (got " + type_name(*m) + ")");
+    return std::nullopt;
+  }
+  return m->get<std::string>();
+}
+
+void JsonObject::reject_unknown() {
+  if (!json_) return;
+  for (auto it = json_->begin(); it != json_->end(); ++it)
+    if (!known_.count(it.key()))
+      problems_.add(at(it.key()), "unknown key (allowed: " + [&] {
+        std::string s;
+        for (const auto& k : known_) s += (s.empty() ? "" : ", ") + k;
+        return s;
+      }() + ")");
+}
+
+json parse_json_file(const std::string& path) {
+  const std::string text = read_text_file(path);
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Byte offset → line:column for the message.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; }
+      else ++col;
+    }
+    std::string what = e.what();
+    const auto pos = what.find("syntax error");
+    throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(col),
+                     "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+}
+
+}  // namespace hydrobem::io

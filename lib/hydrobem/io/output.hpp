@@ -1,0 +1,30 @@
+#pragma once
+// Output files written whole or not at all: a temporary beside the target, renamed on commit().
+// Numbers are written in the shortest form that reads back to the same double (byte-stable).
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+namespace hydrobem::io {
+
+class OutputFile {
+ public:
+  // path "-" or empty: standard output. Throws std::runtime_error when the file cannot be created.
+  explicit OutputFile(const std::string& path);
+  ~OutputFile();  // without commit(), the temporary is removed and the target left untouched
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+
+  void write(std::string_view text);
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+  bool committed_ = false;
+};
+
+// Appends the shortest round-trip representation of v ("0" for −0).
+void append_number(std::string& out, double v);
+
+}  // namespace hydrobem::io

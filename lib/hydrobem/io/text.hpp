@@ -1,0 +1,21 @@
+#pragma once
+// Plain-text helpers for the legacy readers: whole-file reading, tokenising, strict numbers.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace hydrobem::io {
+
+// The file's bytes; InputError (naming the file) if it cannot be opened.
+std::string read_text_file(const std::string& path);
+
+std::vector<std::string> split_lines(const std::string& text);
+std::vector<std::string_view> tokens(std::string_view line, std::string_view separators = " \t\r,");
+
+// A finite number spelled exactly by the token (no trailing characters), else nullopt.
+std::optional<double> parse_number(std::string_view token);
+
+std::string lower(std::string_view s);
+
+}  // namespace hydrobem::io
