@@ -4,5 +4,6 @@ target_link_libraries(hydrobem PRIVATE hydrobem::io CLI11::CLI11 OpenMP::OpenMP_
 
 if(HYDROBEM_BUILD_BENCH)
   add_executable(hydrobem-bench bench/bench_steady.cpp)
-  target_link_libraries(hydrobem-bench PRIVATE hydrobem::io OpenMP::OpenMP_CXX)
+  target_link_libraries(hydrobem-bench PRIVATE hydrobem::io)
+  target_compile_definitions(hydrobem-bench PRIVATE HYDROBEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -51,8 +51,11 @@ int run(const CurveArgs& a) {
   io::OutputFile out(a.output);
   out.write(header);
   Progress progress("curve", total, a.progress);
+  // Rows are solved and formatted in parallel, then written in grid order: constant memory,
+  // and the same bytes for any thread count.
   constexpr std::size_t chunk = 4096;
-  std::vector<RotorPerformance> perf(std::min(chunk, total));
+  std::vector<std::string> rows(std::min(chunk, total));
+  std::vector<char> row_converged(rows.size());
   std::string text;
   std::size_t unconverged = 0;
   for (std::size_t start = 0; start < total; start += chunk) {
@@ -61,7 +64,23 @@ int run(const CurveArgs& a) {
 #pragma omp parallel for schedule(dynamic, 8)
     for (std::size_t i = 0; i < n; ++i) {
       try {
-        perf[i] = solve(rotor, fluid, point(start + i), options);
+        const std::size_t k = start + i;
+        const OperatingPoint op = point(k);
+        const RotorPerformance r = solve(rotor, fluid, op, options);
+        const double x = xs[(k / n_p) % n_x];  // the grid values are echoed exactly
+        const double fields[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
+                                 pitches[k % n_p], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque};
+        std::string& row = rows[i];
+        row.clear();
+        for (double f : fields) {
+          if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(k));
+          io::append_number(row, f);
+          row += ',';
+        }
+        row += r.converged() ? "1," : "0,";
+        row += std::to_string(r.unconverged_elements);
+        row += '\n';
+        row_converged[i] = r.converged();
       } catch (...) {
 #pragma omp critical
         failure = std::current_exception();
@@ -70,20 +89,8 @@ int run(const CurveArgs& a) {
     if (failure) std::rethrow_exception(failure);
     text.clear();
     for (std::size_t i = 0; i < n; ++i) {
-      const OperatingPoint op = point(start + i);
-      const RotorPerformance& r = perf[i];
-      const double x = xs[((start + i) / n_p) % n_x];  // the grid values are echoed exactly
-      const double fields[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
-                               pitches[(start + i) % n_p], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque};
-      for (double f : fields) {
-        if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
-        io::append_number(text, f);
-        text += ',';
-      }
-      text += r.converged() ? "1," : "0,";
-      text += std::to_string(r.unconverged_elements);
-      text += '\n';
-      unconverged += r.converged() ? 0 : 1;
+      text += rows[i];
+      unconverged += row_converged[i] ? 0 : 1;
     }
     out.write(text);
     progress.update(start + n);

@@ -56,13 +56,55 @@ Induction geometric(const BladeSection& s, LocalInflow v, double re, double F) {
   return in;
 }
 
+// Ning's residual for one element solve, with what does not depend on φ computed once.
+class Residual {
+ public:
+  Residual(const BladeSection& s, LocalInflow v, double re, const BemOptions& o)
+      : s_(s), o_(o), re_(re), inv_lambda_r_(v.vx / v.vy),
+        sigma_p_(s.blades * s.chord / (2.0 * pi * s.r)),
+        tip_x_(o.tip_loss ? s.blades * (s.tip_radius - s.r) / (2.0 * s.r) : -1.0),
+        hub_x_(o.hub_loss && s.hub_radius > 0.0 ? s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) : -1.0) {}
+
+  Induction operator()(double phi) const {  // model.md §3
+    Induction in;
+    in.phi = phi;
+    in.alpha = phi - s_.theta;
+    s_.polar->lift_drag(in.alpha, re_, in.cl, in.cd, hint_);
+    const double sp = std::sin(phi), cp = std::cos(phi);
+    const double cd_i = o_.drag_in_induction ? in.cd : 0.0;
+    const double cn = in.cl * cp + cd_i * sp, ct = in.cl * sp - cd_i * cp;
+    const double inv_sp = 1.0 / std::fabs(sp);
+    double F = 1.0;
+    if (tip_x_ >= 0.0) F *= prandtl(tip_x_ * inv_sp);
+    if (hub_x_ >= 0.0) F *= prandtl(hub_x_ * inv_sp);
+    in.F = std::max(F, 1e-12);  // keeps k finite an ulp away from the tip, where acos(exp(−x)) rounds to 0
+    in.k = sigma_p_ * cn / (4.0 * in.F * sp * sp);
+    in.kp = o_.wake_rotation ? sigma_p_ * ct / (4.0 * in.F * sp * cp) : 0.0;
+    in.ap = in.kp / (1.0 - in.kp);
+    if (phi > 0.0) {  // momentum / windmill region
+      in.a = axial_induction(in.k, in.F, o_);
+      in.residual = sp / (1.0 - in.a) - cp * (1.0 - in.kp) * inv_lambda_r_;
+    } else {  // propeller brake: a = k/(k − 1); written without the division so it stays continuous
+      in.a = in.k > 1.0 ? in.k / (in.k - 1.0) : 0.0;
+      in.residual = sp * (1.0 - in.k) - cp * (1.0 - in.kp) * inv_lambda_r_;
+    }
+    return in;
+  }
+
+ private:
+  const BladeSection& s_;
+  const BemOptions& o_;
+  double re_, inv_lambda_r_, sigma_p_, tip_x_, hub_x_;
+  mutable std::size_t hint_ = 0;  // α segment of the last lookup
+};
+
 }  // namespace
 
 double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o) {
-  const double sp = std::fabs(sin_phi);
+  const double inv_sp = 1.0 / std::fabs(sin_phi);  // same arithmetic as the residual's
   double F = 1.0;
-  if (o.tip_loss) F *= prandtl(s.blades * (s.tip_radius - s.r) / (2.0 * s.r * sp));
-  if (o.hub_loss && s.hub_radius > 0.0) F *= prandtl(s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius * sp));
+  if (o.tip_loss) F *= prandtl(s.blades * (s.tip_radius - s.r) / (2.0 * s.r) * inv_sp);
+  if (o.hub_loss && s.hub_radius > 0.0) F *= prandtl(s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) * inv_sp);
   return F;
 }
 
@@ -89,31 +131,11 @@ double axial_induction(double k, double F, const BemOptions& o) {
 }
 
 Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o) {
-  Induction in;
-  in.phi = phi;
-  in.alpha = phi - s.theta;
-  s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
-  const double sp = std::sin(phi), cp = std::cos(phi);
-  const double cd_i = o.drag_in_induction ? in.cd : 0.0;
-  const double cn = in.cl * cp + cd_i * sp, ct = in.cl * sp - cd_i * cp;
-  // A floor keeps k finite an ulp away from the tip, where acos(exp(−x)) rounds to 0.
-  in.F = std::max(loss_factor(s, sp, o), 1e-12);
-  const double sigma_p = s.blades * s.chord / (2.0 * pi * s.r);
-  in.k = sigma_p * cn / (4.0 * in.F * sp * sp);
-  in.kp = o.wake_rotation ? sigma_p * ct / (4.0 * in.F * sp * cp) : 0.0;
-  in.ap = in.kp / (1.0 - in.kp);
-  const double inv_lambda_r = v.vx / v.vy;
-  if (phi > 0.0) {  // momentum / windmill region
-    in.a = axial_induction(in.k, in.F, o);
-    in.residual = sp / (1.0 - in.a) - cp * (1.0 - in.kp) * inv_lambda_r;
-  } else {  // propeller brake: a = k/(k − 1); written without the division so it stays continuous
-    in.a = in.k > 1.0 ? in.k / (in.k - 1.0) : 0.0;
-    in.residual = sp * (1.0 - in.k) - cp * (1.0 - in.kp) * inv_lambda_r;
-  }
-  return in;
+  return Residual(s, v, re, o)(phi);
 }
 
-ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o) {
+ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
+                           double phi_guess) {
   const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
   if (v.vx < 0.0 || v.vy < 0.0)
     return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::reverse_flow);
@@ -134,18 +156,35 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
     return state_from(s, v, in, re, fluid, ElementStatus::converged);
   }
 
-  const auto R = [&](double phi) { return evaluate(s, v, phi, re, o).residual; };
+  const Residual residual(s, v, re, o);
+  const auto R = [&](double phi) { return residual(phi).residual; };
   constexpr double eps = 1e-6;
+  // A narrow bracket around a guess inside the momentum region saves half the evaluations; any root
+  // there is one Ning's first bracket admits. Without a sign change, Ning's brackets decide.
+  if (phi_guess > eps && phi_guess < 0.5 * pi) {
+    const double d = 0.02 * phi_guess + 1e-4;
+    const double lo = std::max(eps, phi_guess - d), hi = std::min(0.5 * pi, phi_guess + d);
+    const double fa = R(lo), fb = R(hi);
+    if ((fa > 0.0) != (fb > 0.0) || fa == 0.0 || fb == 0.0) {
+      const RootResult root = brent(R, lo, hi, fa, fb, o.phi_tolerance);
+      return state_from(s, v, residual(root.x), re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+    }
+  }
   // Ning's brackets, in order (model.md §3).
   const double brackets[3][2] = {{eps, 0.5 * pi}, {-0.25 * pi, -eps}, {0.5 * pi, pi - eps}};
   for (const auto& br : brackets) {
     const double fa = R(br[0]), fb = R(br[1]);
     if ((fa > 0.0) == (fb > 0.0) && fa != 0.0 && fb != 0.0) continue;
     const RootResult root = brent(R, br[0], br[1], fa, fb, o.phi_tolerance);
-    const Induction in = evaluate(s, v, root.x, re, o);
+    const Induction in = residual(root.x);
     return state_from(s, v, in, re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
   }
   return state_from(s, v, geometric(s, v, re, loss_factor(s, 1.0, o)), re, fluid, ElementStatus::no_bracket);
+}
+
+double phi_guess_from(const ElementState& n, LocalInflow v) {
+  if (!n.converged() || n.status != ElementStatus::converged) return std::nan("");
+  return std::atan2(v.vx * (1.0 - n.a), v.vy * (1.0 + n.ap));
 }
 
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid) {

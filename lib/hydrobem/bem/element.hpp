@@ -2,6 +2,7 @@
 // Per-element BEM kernel (model.md §3): local inflow → φ, α → coefficients → induction → loads.
 // Nothing here assumes axial flow or one speed for the whole disc: the off-axis (§6), unsteady (§7)
 // and design (§9) models call these with their own local velocities.
+#include <cmath>
 #include <cstddef>
 
 #include "hydrobem/bem/options.hpp"
@@ -67,7 +68,12 @@ Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, 
 
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
 // is based on the undisturbed relative speed √(vx² + vy²), as CCBlade does by default.
-ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o);
+// phi_guess (rad, optional) first tries a narrow bracket around it; Ning's brackets remain the fallback.
+ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
+                           double phi_guess = std::nan(""));
+
+// A guess of φ for an element from its neighbour's solved induction (for solve_element).
+double phi_guess_from(const ElementState& neighbour, LocalInflow v);
 
 // Loads from given induction factors (no solve): the skewed-wake correction (§6) and tests use this.
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid);

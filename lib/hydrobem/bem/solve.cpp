@@ -16,8 +16,11 @@ LocalInflow axial_inflow(const Rotor& rotor, std::size_t i, const OperatingPoint
 std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
                                          const BemOptions& options) {
   std::vector<ElementState> out(rotor.elements.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = solve_element(section(rotor, i, op.pitch), axial_inflow(rotor, i, op), fluid, options);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const LocalInflow v = axial_inflow(rotor, i, op);
+    const double guess = i > 0 ? phi_guess_from(out[i - 1], v) : std::nan("");
+    out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess);
+  }
   return out;
 }
 

@@ -21,6 +21,16 @@ inline Segment locate(std::span<const double> xs, double x) {
   return {i, (x - xs[i]) / (xs[i + 1] - xs[i])};
 }
 
+// The same, starting from the segment `hint` (updated): O(1) when x moved little since the last call.
+inline Segment locate(std::span<const double> xs, double x, std::size_t& hint) {
+  const std::size_t n = xs.size();
+  if (hint + 1 < n && x >= xs[hint] && x < xs[hint + 1])  // same segment as locate(xs, x)
+    return {hint, (x - xs[hint]) / (xs[hint + 1] - xs[hint])};
+  const Segment s = locate(xs, x);
+  hint = s.i;
+  return s;
+}
+
 inline double lerp_at(std::span<const double> ys, Segment s) {
   if (ys.size() < 2) return ys.empty() ? 0.0 : ys.front();
   return ys[s.i] + s.t * (ys[s.i + 1] - ys[s.i]);

@@ -27,7 +27,8 @@ class ElementPolar {
 
   // α in radians (any value: wrapped to [−π, π)).
   AeroCoefficients lookup(double alpha, double re) const {
-    const Stencil s = stencil(alpha, re);
+    std::size_t hint = 0;
+    const Stencil s = stencil(alpha, re, hint);
     AeroCoefficients c;
     c.cl = s.eval(cl_);
     c.cd = s.eval(cd_);
@@ -35,9 +36,15 @@ class ElementPolar {
     if (!cp_min_.empty()) c.cp_min = s.eval(cp_min_);
     return c;
   }
-  // The hot path of the BEM residual: cl and cd only.
+  // The hot path of the BEM residual: cl and cd only; `hint` carries the α segment between calls.
+  void lift_drag(double alpha, double re, double& cl, double& cd, std::size_t& hint) const {
+    const Stencil s = stencil(alpha, re, hint);
+    cl = s.eval(cl_);
+    cd = s.eval(cd_);
+  }
   void lift_drag(double alpha, double re, double& cl, double& cd) const {
-    const Stencil s = stencil(alpha, re);
+    std::size_t hint = 0;
+    const Stencil s = stencil(alpha, re, hint);
     cl = s.eval(cl_);
     cd = s.eval(cd_);
   }
@@ -58,9 +65,9 @@ class ElementPolar {
       return lo + tr * (hi - lo);
     }
   };
-  Stencil stencil(double alpha, double re) const {
+  Stencil stencil(double alpha, double re, std::size_t& hint) const {
     if (alpha < -pi || alpha >= pi) alpha = std::remainder(alpha, 2.0 * pi);
-    const Segment sa = locate(alpha_, alpha);
+    const Segment sa = locate(alpha_, alpha, hint);
     const std::size_t n = alpha_.size();
     if (re_.size() < 2) return {sa.i, sa.i, sa.t, 0.0};
     const Segment sr = locate(re_, re);
