@@ -1,0 +1,26 @@
+# Catch2 v2 tests: unit tests one file per header, regression cases with their reference data, CLI tests.
+add_library(hydrobem_test_main STATIC test_main.cpp)
+target_link_libraries(hydrobem_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(hydrobem_test_main PUBLIC
+  HYDROBEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  HYDROBEM_CLI="$<TARGET_FILE:hydrobem>")
+
+function(hydrobem_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hydrobem_test_main hydrobem::io)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endfunction()
+
+hydrobem_test(unit_tests
+  unit/test_brent.cpp
+  unit/test_interp.cpp
+  unit/test_viterna.cpp
+  unit/test_element_polar.cpp
+  unit/test_element.cpp
+  unit/test_solve.cpp
+  unit/test_polar_file.cpp
+  unit/test_blade_file.cpp
+  unit/test_aerodyn_blade.cpp)
+hydrobem_test(regression_tests regression/test_nrel5mw_ccblade.cpp)
+hydrobem_test(cli_tests cli/test_cli.cpp cli/test_cli_errors.cpp cli/cli_run.cpp)
+add_dependencies(cli_tests hydrobem)

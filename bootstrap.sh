@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Set-up on a fresh Debian 12 machine: installs missing packages, builds, then
+#   ./bootstrap.sh run  [hydrobem curve options]   prints the default rotor's (DOE RM1) Cp/Ct/Cq table
+#   ./bootstrap.sh test                            runs the whole test suite
+#   ./bootstrap.sh build                           only builds
+set -euo pipefail
+cd "$(dirname "$0")"
+mode=${1:-run}
+[ $# -gt 0 ] && shift
+
+packages=(g++ cmake make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev catch2)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "bootstrap: installing ${missing[*]}" >&2
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+if [ ! -f build/CMakeCache.txt ]; then
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
+fi
+cmake --build build -j2 >&2
+
+case "$mode" in
+  run) exec build/bin/hydrobem curve blades/rm1.json "$@" ;;
+  test) exec ctest --test-dir build --output-on-failure -j2 "$@" ;;
+  build) ;;
+  *) echo "usage: ./bootstrap.sh [run|test|build] [options]" >&2; exit 2 ;;
+esac

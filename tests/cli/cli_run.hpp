@@ -1,0 +1,24 @@
+#pragma once
+// Runs the built hydrobem CLI for tests: exit code, stdout and stderr captured.
+#include <string>
+#include <vector>
+
+namespace hydrobem::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+// args are passed through the shell; quote them as needed. Runs in `cwd` if given.
+CliResult run_cli(const std::string& args, const std::string& cwd = "");
+
+// A fresh empty directory under the build tree's temp area, removed by the OS eventually.
+std::string temp_dir(const std::string& name);
+
+std::string source_path(const std::string& relative);  // HYDROBEM_SOURCE_DIR / relative
+
+// CSV rows as strings; the header is row 0.
+std::vector<std::vector<std::string>> parse_csv(const std::string& text);
+
+}  // namespace hydrobem::test

@@ -1,0 +1,127 @@
+// The CLI as a user runs it: columns, determinism across thread counts, robustness over wide grids.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "cli_run.hpp"
+
+using namespace hydrobem::test;
+
+namespace {
+const std::string curve_header =
+    "speed_mps,tsr,rpm,pitch_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,converged,unconverged_elements";
+
+bool all_finite(const std::vector<std::string>& row, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    try {
+      if (!std::isfinite(std::stod(row[i]))) return false;
+    } catch (...) {
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("curve writes the documented columns - default TSR grid 0.5:12:0.5", "[cli][curve]") {
+  const auto r = run_cli("curve '" + source_path("blades/rm1.json") + "'");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.empty());  // quiet by default
+  const auto rows = parse_csv(r.out);
+  REQUIRE(rows.size() == 1 + 24);
+  CHECK(r.out.substr(0, r.out.find('\n')) == curve_header);
+  CHECK(rows[1][0] == "2");
+  CHECK(rows[1][1] == "0.5");
+  CHECK(rows[24][1] == "12");
+}
+
+TEST_CASE("curve output is byte-identical for 1 - 2 and 3 threads", "[cli][curve][threads]") {
+  const std::string args = "curve '" + source_path("blades/nrel5mw.json") + "' --speed 10 --tsr 0.5:14:0.25 --pitch -3:6:0.5";
+  const auto one = run_cli(args + " --threads 1");
+  const auto two = run_cli(args + " --threads 2");
+  const auto three = run_cli(args + " --threads 3");
+  REQUIRE(one.exit_code == 0);
+  CHECK(parse_csv(one.out).size() == 1 + 55 * 19);
+  CHECK(one.out == two.out);
+  CHECK(one.out == three.out);
+}
+
+TEST_CASE("curve over TSR 0:20:0.1 x pitch -10:40:1 finishes with finite rows and honest flags", "[cli][curve][robustness]") {
+  for (const char* blade : {"blades/rm1.json", "blades/nrel5mw.json"}) {
+    const auto r = run_cli(std::string("curve '") + source_path(blade) + "' --tsr 0:20:0.1 --pitch -10:40:1");
+    INFO(blade << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto rows = parse_csv(r.out);
+    REQUIRE(rows.size() == 1 + 201 * 51);
+    std::size_t flagged = 0;
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      REQUIRE(rows[i].size() == 12);
+      REQUIRE(all_finite(rows[i], 10));
+      REQUIRE((rows[i][10] == "1" || rows[i][10] == "0"));
+      REQUIRE((rows[i][10] == "1") == (rows[i][11] == "0"));
+      flagged += rows[i][10] == "0";
+    }
+    // Unconverged points, if any, are announced on stderr with their count.
+    if (flagged > 0) CHECK_THAT(r.err, Catch::Contains(std::to_string(flagged) + " of "));
+    else CHECK(r.err.empty());
+  }
+}
+
+TEST_CASE("curve --rpm echoes the rpm grid and derives the TSR", "[cli][curve]") {
+  const auto r = run_cli("curve '" + source_path("blades/rm1.json") + "' --rpm 5,11.5 --speed 2");
+  REQUIRE(r.exit_code == 0);
+  const auto rows = parse_csv(r.out);
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[2][2] == "11.5");
+  CHECK(std::stod(rows[2][1]) == Approx(11.5 * 2 * M_PI / 60 * 10 / 2).epsilon(1e-14));
+}
+
+TEST_CASE("-o writes the file and nothing to stdout", "[cli][curve]") {
+  const std::string dir = temp_dir("cli-o");
+  const std::string file = dir + "/table.csv";
+  const auto r = run_cli("curve '" + source_path("blades/bahaj2007.json") + "' --speed 1.73 --tsr 2:8:1 -o '" + file + "'");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.empty());
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == curve_header);
+  // No temporary is left beside it.
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) n += e.is_regular_file();
+  CHECK(n == 1);
+}
+
+TEST_CASE("loads gives one finite row per element with the documented columns", "[cli][loads]") {
+  const auto r = run_cli("loads '" + source_path("blades/rm1.json") + "' --speed 2 --tsr 6");
+  REQUIRE(r.exit_code == 0);
+  const auto rows = parse_csv(r.out);
+  REQUIRE(rows.size() == 1 + 32);
+  CHECK(r.out.substr(0, r.out.find('\n')) ==
+        "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    REQUIRE(all_finite(rows[i], 12));
+    CHECK(rows[i][12] == "1");
+  }
+  CHECK(rows[1][0] == "1");     // the hub station
+  CHECK(rows[32][0] == "10");   // the tip station carries no load (F = 0)
+  CHECK(std::stod(rows[32][9]) == 0.0);
+  CHECK(std::stod(rows[32][8]) == 0.0);
+}
+
+TEST_CASE("curve and loads agree: integrating loads' forces gives curve's thrust", "[cli][loads][curve]") {
+  const auto c = run_cli("curve '" + source_path("blades/rm1.json") + "' --speed 2 --tsr 6");
+  const auto l = run_cli("loads '" + source_path("blades/rm1.json") + "' --speed 2 --tsr 6");
+  REQUIRE(c.exit_code == 0);
+  REQUIRE(l.exit_code == 0);
+  const auto rows = parse_csv(l.out);
+  // Trapezoid over [hub, elements, tip], zero at hub and tip, 2 blades (model.md §3).
+  std::vector<double> r{1.0}, n{0.0};
+  for (std::size_t i = 1; i < rows.size(); ++i) r.push_back(std::stod(rows[i][0])), n.push_back(std::stod(rows[i][9]));
+  r.push_back(10.0), n.push_back(0.0);
+  double thrust = 0.0;
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) thrust += 0.5 * (n[i] + n[i + 1]) * (r[i + 1] - r[i]);
+  thrust *= 2.0;
+  CHECK(std::stod(parse_csv(c.out)[1][8]) == Approx(thrust).epsilon(1e-12));
+}
