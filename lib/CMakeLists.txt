@@ -12,11 +12,8 @@ hydrobem_layer(core SOURCES hydrobem/core/error.cpp)
 hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
-add_library(hydrobem_inflow INTERFACE)
-add_library(hydrobem::inflow ALIAS hydrobem_inflow)
-target_include_directories(hydrobem_inflow INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hydrobem_inflow INTERFACE hydrobem::geometry)
-hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp DEPS hydrobem::inflow)
+hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp DEPS hydrobem::geometry)
+hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp DEPS hydrobem::inflow)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <omp.h>
 
 #include "cli_common.hpp"
@@ -17,7 +18,8 @@ namespace {
 
 struct CurveArgs {
   std::string blade, output = "-";
-  std::string speed = "2.0", tsr, rpm, pitch = "0";
+  std::string speed = "2.0", tsr = "0.5:12:0.5", pitch = "0";
+  std::optional<std::string> rpm;  // given instead of --tsr
   ModelFlags model;
   int threads = 0;
   bool strict = false, progress = false;
@@ -29,8 +31,8 @@ constexpr const char* header =
 int run(const CurveArgs& a) {
   const auto speeds = parse_list(a.speed, "--speed");
   for (double u : speeds) require_range(u, "--speed", 1e-6, 1e3);
-  const bool by_rpm = !a.rpm.empty();
-  const auto xs = by_rpm ? parse_list(a.rpm, "--rpm") : parse_list(a.tsr.empty() ? "0.5:12:0.5" : a.tsr, "--tsr");
+  const bool by_rpm = a.rpm.has_value();
+  const auto xs = by_rpm ? parse_list(*a.rpm, "--rpm") : parse_list(a.tsr, "--tsr");
   for (double x : xs) require_range(x, by_rpm ? "--rpm" : "--tsr", 0.0, by_rpm ? 1e5 : 1e3);
   const auto pitches = parse_list(a.pitch, "--pitch");
   for (double p : pitches) require_range(p, "--pitch", -180.0, 180.0);

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       if (c.app->parsed()) return c.run();
   } catch (const InputError& e) {
     for (const auto& p : e.problems())
-      std::fprintf(stderr, "hydrobem: %s%s%s: %s\n", e.file().c_str(), p.where.empty() ? "" : ": ", p.where.c_str(),
+      std::fprintf(stderr, "hydrobem: %s%s%s: %s\n", p.file.c_str(), p.where.empty() ? "" : ": ", p.where.c_str(),
                    p.message.c_str());
     return 2;
   } catch (const std::exception& e) {

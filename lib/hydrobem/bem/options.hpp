@@ -4,6 +4,7 @@
 namespace hydrobem {
 
 enum class HighInduction { buhl, spera, none };
+enum class SkewModel { pitt_peters, none };  // model.md §6
 
 struct BemOptions {
   bool tip_loss = true;
@@ -13,6 +14,10 @@ struct BemOptions {
   bool wake_rotation = true;
   bool drag_in_induction = true;
   double phi_tolerance = 1e-12;  // rad, Brent's absolute tolerance on φ
+  // Off-axis flow (model.md §6): blade positions averaged and the skewed-wake correction.
+  int azimuths = 16;
+  SkewModel skew = SkewModel::pitt_peters;
+  double cavitation_safety_factor = 1.0;  // SF of model.md §5
 };
 
 }  // namespace hydrobem

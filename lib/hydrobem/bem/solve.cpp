@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hydrobem/bem/integrate.hpp"
+#include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/core/constants.hpp"
 
 namespace hydrobem {
@@ -31,9 +32,13 @@ RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const Operati
   const double B = rotor.blades;
   p.thrust = B * c * span_integral(rotor, [&](std::size_t i) { return el[i].normal_force; });
   p.torque = B * c * span_integral(rotor, [&](std::size_t i) { return el[i].tangential_force * rotor.elements[i].r; });
-  p.power = p.torque * op.omega;
   for (const auto& e : el) p.unconverged_elements += e.converged() ? 0 : 1;
+  finish_coefficients(rotor, fluid, op, p);
+  return p;
+}
 
+void finish_coefficients(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op, RotorPerformance& p) {
+  p.power = p.torque * op.omega;
   const double R = rotor.disc_radius();
   const double U = op.speed;
   p.tsr = U > 0.0 ? op.omega * R / U : 0.0;
@@ -43,6 +48,18 @@ RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const Operati
     p.cq = p.torque / (q * R);
     p.cp = p.power / (q * U);
   }
+}
+
+bool is_axial(const Environment& env, const OperatingPoint& op) {
+  return op.yaw == 0.0 && op.tilt == 0.0 && env.profile.is_uniform();
+}
+
+RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options) {
+  if (!is_axial(env, op)) return solve_off_axis(rotor, env, op, options);
+  const auto el = solve_elements(rotor, env.fluid, op, options);
+  RotorPerformance p = integrate(rotor, env.fluid, op, el);
+  // Every blade position is alike: the critical one for cavitation is the shallowest, blade up (§5).
+  p.min_cavitation_margin = min_cavitation_margin(rotor, env, op, el, 0.0, options.cavitation_safety_factor);
   return p;
 }
 

@@ -1,15 +1,20 @@
 #pragma once
-// Steady axial BEM of a whole rotor (model.md §3): one element solve per element, then span integration.
+// Steady BEM of a whole rotor (model.md §3, §6): one element solve per element, then span integration;
+// off-axis or sheared inflow goes through the per-azimuth solver.
+#include <cmath>
 #include <vector>
 
 #include "hydrobem/bem/element.hpp"
+#include "hydrobem/inflow/environment.hpp"
 
 namespace hydrobem {
 
 struct OperatingPoint {
-  double speed = 2.0;  // U (m/s), undisturbed, along the rotor axis
+  double speed = 2.0;  // U (m/s), undisturbed, at the hub
   double omega = 0.0;  // Ω (rad/s)
   double pitch = 0.0;  // rad, toward feather > 0
+  double yaw = 0.0;    // rad: current U (cos γ, sin γ, 0) in the rotor frame (model.md §1)
+  double tilt = 0.0;   // rad: the same in the x–z plane
 };
 
 struct RotorPerformance {
@@ -18,7 +23,12 @@ struct RotorPerformance {
   double power = 0.0;   // P = QΩ (W)
   double cp = 0.0, ct = 0.0, cq = 0.0;  // with A = π R_disc², model.md §1
   double tsr = 0.0;                     // λ = Ω R_disc / U
-  int unconverged_elements = 0;
+  double fy = 0.0, fz = 0.0;            // in-plane hub forces (N), rotor frame
+  double tilt_moment = 0.0;             // M_y (N m)
+  double yaw_moment = 0.0;              // M_z (N m), the thesis' restoring moment
+  double root_flap_moment_range = 0.0;  // max − min of one blade's root flap moment over a revolution (N m)
+  double min_cavitation_margin = std::nan("");  // σ + SF·cp_min, smallest over the disc; NaN: unavailable
+  int unconverged_elements = 0;         // element solves (over all blade positions) that did not converge
   bool converged() const { return unconverged_elements == 0; }
 };
 
@@ -30,10 +40,19 @@ std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid,
 RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
                            const std::vector<ElementState>& elements);
 
+// True when the inflow is axial and uniform, so that one blade position stands for all (§3).
+bool is_axial(const Environment& env, const OperatingPoint& op);
+
+// The rotor's performance: axial uniform flow by §3 directly, anything else by §6.
+RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options);
+
 inline RotorPerformance solve(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
                               const BemOptions& options) {
-  return integrate(rotor, fluid, op, solve_elements(rotor, fluid, op, options));
+  return solve(rotor, Environment{fluid, {}, {}}, op, options);
 }
+
+// Fills tsr, cp, ct, cq and power from thrust and torque (model.md §1).
+void finish_coefficients(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op, RotorPerformance& p);
 
 // Local inflow of element i in axial flow: coning tilts the blade out of the rotor plane.
 LocalInflow axial_inflow(const Rotor& rotor, std::size_t i, const OperatingPoint& op);

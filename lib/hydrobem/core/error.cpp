@@ -3,11 +3,17 @@
 namespace hydrobem {
 
 namespace {
-std::string render(const std::string& file, const std::vector<Problem>& problems) {
+std::vector<Problem> with_file(const std::string& file, std::vector<Problem> problems) {
+  for (auto& p : problems)
+    if (p.file.empty()) p.file = file;
+  return problems;
+}
+
+std::string render(const std::vector<Problem>& problems) {
   std::string text;
   for (const auto& p : problems) {
     if (!text.empty()) text += '\n';
-    text += file;
+    text += p.file;
     if (!p.where.empty()) text += ": " + p.where;
     text += ": " + p.message;
   }
@@ -16,6 +22,6 @@ std::string render(const std::string& file, const std::vector<Problem>& problems
 }  // namespace
 
 InputError::InputError(std::string file, std::vector<Problem> problems)
-    : std::runtime_error(render(file, problems)), file_(std::move(file)), problems_(std::move(problems)) {}
+    : std::runtime_error(render(with_file(file, problems))), file_(file), problems_(with_file(file, std::move(problems))) {}
 
 }  // namespace hydrobem

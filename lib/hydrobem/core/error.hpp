@@ -6,10 +6,12 @@
 
 namespace hydrobem {
 
-// One violated rule: where (file, JSON pointer or line) and what.
+// One violated rule: where (JSON pointer or line) and what; `file` when it lies in another file than
+// the error's own (a polar named by a blade file).
 struct Problem {
   std::string where;    // e.g. "/stations/3/chord_m" or "line 42"
   std::string message;  // e.g. "must be > 0 (got -1.2)"
+  std::string file;     // empty: the InputError's file
 };
 
 // Every problem found in one input, collected before reporting (style.md, "Errors").
@@ -17,10 +19,10 @@ class InputError : public std::runtime_error {
  public:
   InputError(std::string file, std::vector<Problem> problems);
   InputError(std::string file, std::string where, std::string message)
-      : InputError(std::move(file), {Problem{std::move(where), std::move(message)}}) {}
+      : InputError(std::move(file), {Problem{std::move(where), std::move(message), {}}}) {}
 
   const std::string& file() const { return file_; }
-  const std::vector<Problem>& problems() const { return problems_; }
+  const std::vector<Problem>& problems() const { return problems_; }  // each with its file set
 
  private:
   std::string file_;
@@ -31,8 +33,10 @@ class InputError : public std::runtime_error {
 class Problems {
  public:
   void add(std::string where, std::string message) {
-    list_.push_back({std::move(where), std::move(message)});
+    list_.push_back({std::move(where), std::move(message), {}});
   }
+  // Another file's problems (each keeps its own file name).
+  void append(const class InputError& e);
   void append(const std::vector<Problem>& more) { list_.insert(list_.end(), more.begin(), more.end()); }
   bool empty() const { return list_.empty(); }
   const std::vector<Problem>& list() const { return list_; }
@@ -43,5 +47,7 @@ class Problems {
  private:
   std::vector<Problem> list_;
 };
+
+inline void Problems::append(const InputError& e) { append(e.problems()); }
 
 }  // namespace hydrobem

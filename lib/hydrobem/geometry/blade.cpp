@@ -27,9 +27,14 @@ std::vector<Problem> validate(const Blade& b) {
   for (std::size_t i = 0; i < b.stations.size(); ++i) {
     const auto& s = b.stations[i];
     const std::string at = "/stations/" + std::to_string(i);
-    if (!(s.r >= b.hub_radius && s.r <= b.tip_radius))
+    // Comparisons against an unknown (non-finite) bound are left to the rule on that bound.
+    const bool bounds = std::isfinite(b.hub_radius) && std::isfinite(b.tip_radius);
+    if (!std::isfinite(s.r)) p.push_back({at + "/r_m", "must be a finite number"});
+    else if (bounds && !(s.r >= b.hub_radius && s.r <= b.tip_radius))
       bad(at + "/r_m", "must lie within [hub_radius_m, tip_radius_m] = [" + fmt(b.hub_radius) + ", " + fmt(b.tip_radius) + "]", s.r);
-    if (i > 0 && !(s.r > b.stations[i - 1].r)) bad(at + "/r_m", "must be strictly increasing", s.r);
+    else if (!(s.r > 0.0)) bad(at + "/r_m", "must be > 0", s.r);
+    else if (i > 0 && std::isfinite(b.stations[i - 1].r) && !(s.r > b.stations[i - 1].r))
+      bad(at + "/r_m", "must be strictly increasing", s.r);
     if (!(s.chord > 0.0)) bad(at + "/chord_m", "must be > 0", s.chord);
     if (!std::isfinite(s.twist)) p.push_back({at + "/twist_deg", "must be finite"});
     if (s.airfoil >= b.airfoils.size()) p.push_back({at + "/airfoil", "names no airfoil"});

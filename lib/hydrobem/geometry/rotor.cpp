@@ -36,6 +36,12 @@ double chord_at(const Blade& b, double r) {
   return interp_linear(column(b, &Station::r), column(b, &Station::chord), r);
 }
 
+ViternaOptions default_extension(const Blade& b) {
+  ViternaOptions vo;
+  vo.aspect_ratio = b.tip_radius / chord_at(b, 0.75 * b.tip_radius);
+  return vo;
+}
+
 Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
   Rotor rotor;
   rotor.blades = b.blades;
@@ -44,8 +50,7 @@ Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
   rotor.precone = b.precone;
 
   // 360° extension where a table stops short (model.md §2); AR = R / c(0.75 R) by default.
-  ViternaOptions vo = viterna ? *viterna : ViternaOptions{};
-  if (!viterna) vo.aspect_ratio = b.tip_radius / chord_at(b, 0.75 * b.tip_radius);
+  const ViternaOptions vo = viterna ? *viterna : default_extension(b);
   std::vector<Polar> polars = b.airfoils;
   for (auto& p : polars)
     for (auto& t : p.tables)

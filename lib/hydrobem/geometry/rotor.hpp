@@ -30,6 +30,9 @@ struct Rotor {
 // extended with Viterna, CDmax from the aspect ratio R/c(0.75R) unless `viterna` says otherwise.
 Rotor make_rotor(const Blade& blade, const ViternaOptions* viterna = nullptr);
 
+// The extension options make_rotor uses by default: AR = R / c(0.75 R) (model.md §2).
+ViternaOptions default_extension(const Blade& blade);
+
 // Chord at radius r by linear interpolation of the stations (clamped at the ends).
 double chord_at(const Blade& blade, double r);
 

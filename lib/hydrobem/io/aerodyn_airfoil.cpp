@@ -46,6 +46,12 @@ void push_row(PolarTable& t, const std::vector<double>& v, const PolarColumns& c
   if (c.cp_min) t.cp_min.push_back(v[c.cp_min - 1]);
 }
 
+// "value keyword ..." (a header line), as opposed to a row of numbers.
+bool looks_like_keyword(const std::string& l) {
+  const auto t = tokens(l);
+  return t.size() >= 2 && !parse_number(t[1]);
+}
+
 int max_column(const PolarColumns& c) { return std::max({c.alpha, c.cl, c.cd, c.cm, c.cp_min}); }
 
 // Numbers of a data row, or a problem naming the line.
@@ -124,9 +130,20 @@ ParsedPolar read_aerodyn_airfoil(const std::string& path, const std::string& tex
       if (!named && row == 0 && tokens(lines[li]).size() >= 4) cols.cm = 4;  // AeroDyn's default 4th column
       named = true;
       if (const auto v = row_numbers(lines[li], li, max_column(cols), problems)) push_row(t, *v, cols);
+      else if (looks_like_keyword(lines[li]))
+        problems.add(line_name(li), "table " + std::to_string(ti + 1) + " has only " + std::to_string(row) +
+                                        " data rows but NumAlf = " + std::to_string(num_alf));
       line_of.back().push_back(static_cast<int>(li + 1));
       ++li;
+      if (!problems.empty()) break;
     }
+    // A further numeric row means NumAlf undercounts the table (its last rows would be lost).
+    std::size_t next = li;
+    while (next < lines.size() && is_comment_or_blank(lines[next])) ++next;
+    if (problems.empty() && next < lines.size() && !looks_like_keyword(lines[next]))
+      problems.add(line_name(next), "table " + std::to_string(ti + 1) + " has more data rows than NumAlf = " +
+                                        std::to_string(num_alf));
+    problems.throw_if_any(path);  // later keyword searches would only hide the cause
     out.polar.tables.push_back(std::move(t));
   }
   problems.throw_if_any(path);
@@ -134,7 +151,7 @@ ParsedPolar read_aerodyn_airfoil(const std::string& path, const std::string& tex
   return out;
 }
 
-ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& text) {
+ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& text, const PolarReadOptions& o) {
   const auto lines = split_lines(text);
   if (lines.size() < 4) throw InputError(path, line_name(lines.size()), "too short for an AeroDyn v13 airfoil file");
   const auto nt = tokens(lines[3]);
@@ -156,18 +173,18 @@ ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& t
     table_line.push_back(static_cast<int>(li + 1));
     line_of.emplace_back();
     li += 9;  // Re, control setting, stall angle, zero-lift angle, Cn slope, Cn stall ±, α(cd_min), cd_min
-    const PolarColumns cols{1, 2, 3, 4, 0};
-    for (; li < lines.size(); ++li) {
+    // AeroDyn v13 columns are α, cl, cd[, cm]; explicit column numbers override them.
+    for (bool first = true; li < lines.size(); ++li) {
       const auto tk = tokens(lines[li]);
       if (tk.empty()) continue;
       if (lower(tk.front()).rfind("eot", 0) == 0) { ++li; break; }
-      const int need = tk.size() >= 4 ? 4 : 3;
-      if (const auto v = row_numbers(lines[li], li, need, problems)) {
-        PolarColumns c = cols;
-        if (need == 3) c.cm = 0;
-        push_row(t, *v, c);
-        if (need == 3 && !t.cm.empty()) problems.add(line_name(li), "has no cm while earlier rows do");
+      PolarColumns c = o.columns.value_or(PolarColumns{1, 2, 3, tk.size() >= 4 ? 4 : 0, 0});
+      if (!o.columns && !first && t.has_cm() != (c.cm != 0)) {
+        problems.add(line_name(li), "has a different number of columns than the table's first row");
+        c.cm = t.has_cm() ? 4 : 0;
       }
+      first = false;
+      if (const auto v = row_numbers(lines[li], li, max_column(c), problems)) push_row(t, *v, c);
       line_of.back().push_back(static_cast<int>(li + 1));
     }
     out.polar.tables.push_back(std::move(t));

@@ -1,10 +1,12 @@
 #include "hydrobem/io/blade_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
 
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/io/json_object.hpp"
 
 namespace hydrobem::io {
@@ -142,23 +144,39 @@ BladeFile read_blade_file(const std::string& path) {
     b.elements = spec;
   }
   root.reject_unknown();
-  p.throw_if_any(path);
 
-  // Rules on the assembled blade (airfoils stand in by name until their polars are read).
+  // Rules on the assembled blade (airfoils stand in by name until their polars are read). Fields the
+  // schema pass already reported (missing, mistyped) are not reported again.
   for (const auto& ref : bf.airfoils) b.airfoils.push_back(Polar{ref.name, {}});
-  p.append(validate(b));
+  const std::vector<Problem> schema = p.list();
+  for (const auto& prob : validate(b)) {
+    const bool seen = std::any_of(schema.begin(), schema.end(), [&](const Problem& q) { return q.where == prob.where; });
+    if (!seen) p.add(prob.where, prob.message);
+  }
   p.throw_if_any(path);
 
-  // Polars, resolved relative to the blade file.
+  // Polars, resolved relative to the blade file; every unreadable one is reported.
   const fs::path dir = fs::path(path).parent_path();
+  const ViternaOptions extension = default_extension(b);
   for (std::size_t i = 0; i < bf.airfoils.size(); ++i) {
     const auto& ref = bf.airfoils[i];
     const fs::path file = dir / ref.file;
-    if (!fs::is_regular_file(file))
-      throw InputError(path, pointer_join("/airfoils", ref.name) + "/file", "no such polar file '" + file.string() + "'");
-    b.airfoils[i] = read_polar(file.string(), ref.read);
-    b.airfoils[i].name = ref.name;
+    const std::string where = pointer_join("/airfoils", ref.name) + "/file";
+    if (!fs::is_regular_file(file)) {
+      p.add(where, "no such polar file '" + file.string() + "'");
+      continue;
+    }
+    try {
+      b.airfoils[i] = read_polar(file.string(), ref.read);
+      b.airfoils[i].name = ref.name;
+      for (std::size_t t = 0; t < b.airfoils[i].tables.size(); ++t)
+        if (const auto why = extension_problem(b.airfoils[i].tables[t], extension))
+          p.add(where, "'" + ref.file + "' table " + std::to_string(t + 1) + " cannot be extended to 360 degrees: " + *why);
+    } catch (const InputError& e) {
+      p.append(e);
+    }
   }
+  p.throw_if_any(path);
   return bf;
 }
 

@@ -1,5 +1,6 @@
 #include "hydrobem/io/json_object.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hydrobem/io/text.hpp"
@@ -111,6 +112,17 @@ json parse_json_file(const std::string& path) {
     const auto pos = what.find("syntax error");
     throw InputError(path, "line " + std::to_string(line) + ", column " + std::to_string(col),
                      "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {  // e.g. a number beyond the range of a double: no position given
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    what = pos == std::string::npos ? what : what.substr(pos + 2);
+    std::string where;
+    const auto q0 = what.find('\''), q1 = what.rfind('\'');
+    if (q0 != std::string::npos && q1 > q0) {  // locate the quoted token in the text
+      const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
+      if (at != std::string::npos) where = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n'));
+    }
+    throw InputError(path, where, "invalid JSON: " + what);
   }
 }
 

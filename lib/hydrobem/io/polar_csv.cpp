@@ -22,13 +22,11 @@ ParsedPolar read_polar_csv(const std::string& path, const std::string& text) {
       {"alpha_deg", alpha}, {"alpha", alpha}, {"cl", cl},         {"cd", cd},           {"cm", cm},
       {"cp_min", cp_min},   {"cpmin", cp_min}, {"re", re},        {"cdp", ignored},     {"xtr_top", ignored},
       {"xtr_bot", ignored}};
-  const auto header = tokens(lines[head], ",");
+  const auto header = fields(lines[head]);
   std::vector<Col> cols;
   std::map<Col, int> index;
   for (std::size_t i = 0; i < header.size(); ++i) {
-    std::string name = lower(header[i]);
-    while (!name.empty() && (name.back() == ' ' || name.back() == '\r')) name.pop_back();
-    while (!name.empty() && name.front() == ' ') name.erase(name.begin());
+    const std::string name = lower(header[i]);
     const auto it = names.find(name);
     if (it == names.end()) {
       problems.add("line " + std::to_string(head + 1),
@@ -48,8 +46,8 @@ ParsedPolar read_polar_csv(const std::string& path, const std::string& text) {
   ParsedPolar out;
   std::vector<std::vector<int>> line_of;  // [table][row] → 1-based line
   for (std::size_t li = head + 1; li < lines.size(); ++li) {
-    const auto tok = tokens(lines[li], ",");
-    if (tok.empty()) continue;
+    if (tokens(lines[li]).empty()) continue;
+    const auto tok = fields(lines[li]);
     const std::string where = "line " + std::to_string(li + 1);
     if (tok.size() != cols.size()) {
       problems.add(where, "has " + std::to_string(tok.size()) + " fields, the header has " + std::to_string(cols.size()));
@@ -82,7 +80,7 @@ ParsedPolar read_polar_csv(const std::string& path, const std::string& text) {
     if (index.count(cp_min)) t.cp_min.push_back(v[cp_min]);
     line_of.back().push_back(static_cast<int>(li + 1));
   }
-  if (out.polar.tables.empty()) problems.add("line " + std::to_string(head + 2), "no data rows");
+  if (out.polar.tables.empty() && problems.empty()) problems.add("line " + std::to_string(head + 2), "no data rows");
   problems.throw_if_any(path);
   out.where = [line_of, head](int table, int row, const std::string& field) {
     if (table >= 0 && row >= 0) return "line " + std::to_string(line_of[table][row]) + ", column " + field;

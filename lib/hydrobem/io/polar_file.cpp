@@ -24,7 +24,7 @@ Polar read_polar(const std::string& path, const PolarReadOptions& options) {
     case PolarFormat::json: parsed = detail::read_polar_json(path, text); break;
     case PolarFormat::csv: parsed = detail::read_polar_csv(path, text); break;
     case PolarFormat::aerodyn: parsed = detail::read_aerodyn_airfoil(path, text, options); break;
-    case PolarFormat::aerodyn13: parsed = detail::read_aerodyn13_airfoil(path, text); break;
+    case PolarFormat::aerodyn13: parsed = detail::read_aerodyn13_airfoil(path, text, options); break;
   }
   Problems problems;
   for (const auto& f : validate(parsed.polar)) problems.add(parsed.where(f.table, f.row, f.field), f.message);

@@ -19,6 +19,6 @@ struct ParsedPolar {
 ParsedPolar read_polar_json(const std::string& path, const std::string& text);
 ParsedPolar read_polar_csv(const std::string& path, const std::string& text);
 ParsedPolar read_aerodyn_airfoil(const std::string& path, const std::string& text, const PolarReadOptions& o);
-ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& text);
+ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& text, const PolarReadOptions& o);
 
 }  // namespace hydrobem::io::detail

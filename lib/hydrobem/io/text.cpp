@@ -14,7 +14,25 @@ std::string read_text_file(const std::string& path) {
   if (!in) throw InputError(path, "", "cannot open file");
   std::ostringstream s;
   s << in.rdbuf();
-  return s.str();
+  std::string text = s.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
+  return text;
+}
+
+std::vector<std::string_view> fields(std::string_view line, char separator) {
+  std::vector<std::string_view> out;
+  const auto trim = [](std::string_view f) {
+    while (!f.empty() && (f.front() == ' ' || f.front() == '\t')) f.remove_prefix(1);
+    while (!f.empty() && (f.back() == ' ' || f.back() == '\t' || f.back() == '\r')) f.remove_suffix(1);
+    return f;
+  };
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= line.size(); ++i)
+    if (i == line.size() || line[i] == separator) {
+      out.push_back(trim(line.substr(start, i - start)));
+      start = i + 1;
+    }
+  return out;
 }
 
 std::vector<std::string> split_lines(const std::string& text) {

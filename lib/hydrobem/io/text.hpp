@@ -13,6 +13,9 @@ std::string read_text_file(const std::string& path);
 std::vector<std::string> split_lines(const std::string& text);
 std::vector<std::string_view> tokens(std::string_view line, std::string_view separators = " \t\r,");
 
+// Separated fields, empty ones kept, blanks around each trimmed (CSV without quoting).
+std::vector<std::string_view> fields(std::string_view line, char separator = ',');
+
 // A finite number spelled exactly by the token (no trailing characters), else nullopt.
 std::optional<double> parse_number(std::string_view token);
 

@@ -34,11 +34,10 @@ void append_span(std::vector<double>& out, double a, double b, double max_step) 
 
 }  // namespace
 
-PolarTable extend_360(const PolarTable& t, const ViternaOptions& o) {
-  if (t.size() < 2) throw std::invalid_argument("extend_360: table needs at least 2 points");
-  if (covers_360(t)) return t;
+namespace {
 
-  // Matching point α_s: user choice, or the cl_max point of the data (model.md §2).
+// Index of the matching point α_s: the user's choice, or the cl_max point of the data (model.md §2).
+std::size_t matching_index(const PolarTable& t, const ViternaOptions& o) {
   std::size_t is = 0;
   if (o.alpha_stall) {
     is = locate(t.alpha, *o.alpha_stall).i;
@@ -47,11 +46,29 @@ PolarTable extend_360(const PolarTable& t, const ViternaOptions& o) {
   } else {
     is = static_cast<std::size_t>(std::max_element(t.cl.begin(), t.cl.end()) - t.cl.begin());
   }
-  const double as = t.alpha[is], cls = t.cl[is], cds = t.cd[is];
+  return is;
+}
+
+}  // namespace
+
+std::optional<std::string> extension_problem(const PolarTable& t, const ViternaOptions& o) {
+  if (covers_360(t)) return std::nullopt;
+  if (t.size() < 2) return "a table needs at least 2 points";
+  const double as = t.alpha[matching_index(t, o)];
   if (!(as > 0.0 && as < 0.5 * pi))
-    throw std::invalid_argument("extend_360: the matching angle must lie in (0°, 90°)");
+    return "the matching angle (the cl_max point unless chosen) must lie within (0, 90) degrees (got " +
+           std::to_string(as * 180.0 / pi) + ")";
+  if (t.alpha.front() >= as) return "the data must start below the matching angle";
+  if (t.alpha.front() <= -0.5 * pi) return "the data must start above -90 degrees";
+  return std::nullopt;
+}
+
+PolarTable extend_360(const PolarTable& t, const ViternaOptions& o) {
+  if (covers_360(t)) return t;
+  if (const auto why = extension_problem(t, o)) throw std::invalid_argument("extend_360: " + *why);
+  const std::size_t is = matching_index(t, o);
+  const double as = t.alpha[is], cls = t.cl[is], cds = t.cd[is];
   const double alow = t.alpha.front();
-  if (alow >= as) throw std::invalid_argument("extend_360: the data must start below the matching angle");
 
   double cd_max = o.cd_max.value_or(1.11 + 0.018 * o.aspect_ratio);
   cd_max = std::max(cd_max, *std::max_element(t.cd.begin(), t.cd.end()));
@@ -63,7 +80,6 @@ PolarTable extend_360(const PolarTable& t, const ViternaOptions& o) {
   // Negative side: mirror the positive fit about −α_s (AirfoilPrep) when the data stops above −α_s,
   // otherwise match the data's own lowest point so that the junction stays continuous.
   const bool mirror = alow > -as;
-  if (!mirror && alow <= -0.5 * pi) throw std::invalid_argument("extend_360: the data must start above -90°");
   const double an = mirror ? as : -alow;
   const ViternaFit fit_n =
       mirror ? fit

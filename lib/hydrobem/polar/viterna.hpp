@@ -1,6 +1,7 @@
 #pragma once
 // Viterna–Corrigan 360° extrapolation of a pre-/post-stall table, as in NREL AirfoilPrep (model.md §2).
 #include <optional>
+#include <string>
 
 #include "hydrobem/polar/polar.hpp"
 
@@ -16,6 +17,9 @@ struct ViternaOptions {
 
 // True when the table already spans [-180°, 180°].
 bool covers_360(const PolarTable& table);
+
+// Why extend_360 cannot extend this table with these options (nullopt: it can, or it spans ±180° already).
+std::optional<std::string> extension_problem(const PolarTable& table, const ViternaOptions& options);
 
 // Keeps the data on [alpha_low, α_s] and fills the rest of [-π, π] with the Viterna form: flat plate
 // beyond α_s up to 90°, mirrored with factor 0.7 to 180° − α_s, linear to cl = 0 at ±180°, the negative

@@ -1,0 +1,128 @@
+#include "hydrobem/bem/off_axis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hydrobem/bem/cavitation.hpp"
+#include "hydrobem/bem/integrate.hpp"
+#include "hydrobem/bem/solve.hpp"
+#include "hydrobem/core/constants.hpp"
+
+namespace hydrobem {
+
+namespace {
+inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+constexpr double pitt_peters_k = 15.0 * pi / 32.0;  // model.md §6
+}  // namespace
+
+FlowAxes flow_axes(double yaw, double tilt) {
+  const double cg = std::cos(yaw), sg = std::sin(yaw), ct = std::cos(tilt), st = std::sin(tilt);
+  return {{cg * ct, sg * ct, st}, {-cg * st, -sg * st, ct}};
+}
+
+ElementFrame element_frame(double r, double psi, double precone, const FlowAxes& axes) {
+  const double s = std::sin(psi), c = std::cos(psi), sl = std::sin(precone), cl = std::cos(precone);
+  ElementFrame f{{0.0, -s, c}, {0.0, -c, -s}, {cl, sl * s, -sl * c}, 0.0};
+  const double p[3] = {r * sl, r * cl * f.er[1], r * cl * f.er[2]};  // position r (cos Λ e_r + sin Λ e_x)
+  f.height = dot(p, axes.up);
+  return f;
+}
+
+LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFrame& f, const Environment& env,
+                            const OperatingPoint& op, const FlowAxes& axes) {
+  const double r = rotor.elements[i].r;
+  const double u = op.speed * speed_ratio(env.profile, env.site, f.height);
+  const double v0[3] = {u * axes.d[0], u * axes.d[1], u * axes.d[2]};
+  return {dot(v0, f.n), op.omega * r * std::cos(rotor.precone) - dot(v0, f.et)};
+}
+
+namespace {
+
+// Pitt–Peters skewed-wake correction of one element's axial induction (model.md §6).
+void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double psi, double psi_w, double R,
+                  const Fluid& fluid, ElementState& st) {
+  if (st.status != ElementStatus::converged || gamma_eff == 0.0) return;
+  const double chi = std::min((1.0 + 0.6 * st.a) * gamma_eff, 0.5 * pi);
+  const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * std::cos(psi - psi_w));
+  ElementState corrected = element_loads(s, v, a, st.ap, fluid);
+  corrected.F = st.F;
+  corrected.status = st.status;
+  st = corrected;
+}
+
+}  // namespace
+
+std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                            const BemOptions& options, double psi) {
+  const FlowAxes axes = flow_axes(op.yaw, op.tilt);
+  const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
+  const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
+  std::vector<ElementState> out(rotor.elements.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const ElementFrame f = element_frame(rotor.elements[i].r, psi, rotor.precone, axes);
+    const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
+    const BladeSection s = section(rotor, i, op.pitch);
+    const double guess = i > 0 ? phi_guess_from(out[i - 1], v) : std::nan("");
+    out[i] = solve_element(s, v, env.fluid, options, guess);
+    if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, out[i]);
+  }
+  return out;
+}
+
+double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                             const std::vector<ElementState>& el, double psi, double safety_factor) {
+  if (!env.site.hub_depth) return std::nan("");
+  const FlowAxes axes = flow_axes(op.yaw, op.tilt);
+  double m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < el.size(); ++i) {
+    const auto& e = rotor.elements[i];
+    if (!e.polar.has_cp_min()) return std::nan("");
+    const double depth = *env.site.hub_depth - element_frame(e.r, psi, rotor.precone, axes).height;
+    const double cp_min = e.polar.lookup(el[i].alpha, el[i].re).cp_min;
+    if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min
+    m = std::min(m, cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor));
+  }
+  return m;
+}
+
+RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                const BemOptions& options) {
+  const int n = std::max(1, options.azimuths);
+  const FlowAxes axes = flow_axes(op.yaw, op.tilt);
+  const double cone = std::cos(rotor.precone), sl = std::sin(rotor.precone);
+  RotorPerformance p;
+  double flap_min = std::numeric_limits<double>::infinity(), flap_max = -flap_min;
+  double margin = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < n; ++j) {
+    const double psi = 2.0 * pi * j / n;
+    const auto el = solve_elements_at(rotor, env, op, options, psi);
+    const ElementFrame f = element_frame(1.0, psi, rotor.precone, axes);  // unit vectors only
+    const auto integral = [&](auto&& g) { return span_integral(rotor, [&](std::size_t i) { return g(i, el[i]); }); };
+    // One blade at ψ: F = ∫(p_n n + p_t e_t) dr, M = ∫ r b × (p_n n + p_t e_t) dr (model.md §7 item 7).
+    p.thrust += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[0]; });
+    p.fy += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[1] + s.tangential_force * f.et[1]; });
+    p.fz += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[2] + s.tangential_force * f.et[2]; });
+    p.torque += integral([&](std::size_t i, const ElementState& s) { return rotor.elements[i].r * s.tangential_force * cone; });
+    p.tilt_moment += integral([&](std::size_t i, const ElementState& s) {
+      return rotor.elements[i].r * (s.normal_force * f.er[2] - s.tangential_force * sl * f.er[1]);
+    });
+    p.yaw_moment += integral([&](std::size_t i, const ElementState& s) {
+      return rotor.elements[i].r * (-s.normal_force * f.er[1] - s.tangential_force * sl * f.er[2]);
+    });
+    const double flap = integral([&](std::size_t i, const ElementState& s) { return s.normal_force * (rotor.elements[i].r - rotor.hub_radius); });
+    flap_min = std::min(flap_min, flap);
+    flap_max = std::max(flap_max, flap);
+    for (const auto& s : el) p.unconverged_elements += s.converged() ? 0 : 1;
+    const double m = min_cavitation_margin(rotor, env, op, el, psi, options.cavitation_safety_factor);
+    margin = std::isnan(m) || std::isnan(margin) ? std::nan("") : std::min(margin, m);
+  }
+  const double scale = static_cast<double>(rotor.blades) / n;  // mean over azimuth, summed over blades
+  for (double* v : {&p.thrust, &p.fy, &p.fz, &p.torque, &p.tilt_moment, &p.yaw_moment}) *v *= scale;
+  p.root_flap_moment_range = flap_max - flap_min;
+  p.min_cavitation_margin = margin;
+  finish_coefficients(rotor, env.fluid, op, p);
+  return p;
+}
+
+}  // namespace hydrobem

@@ -1,0 +1,47 @@
+#pragma once
+// Steady off-axis flow: yaw, tilt and sheared current, per-azimuth quasi-steady BEM with the
+// Pitt–Peters skewed-wake correction (model.md §6). Axial uniform flow reduces to §3 exactly.
+#include <vector>
+
+#include "hydrobem/bem/element.hpp"
+#include "hydrobem/inflow/environment.hpp"
+
+namespace hydrobem {
+
+struct OperatingPoint;
+
+// Frame of blade element i at azimuth ψ (model.md §1), coning Λ included.
+struct ElementFrame {
+  double er[3], et[3];  // radial, direction of motion
+  double n[3];          // blade normal in the plane of e_x and the blade: cos Λ e_x − sin Λ e_r
+  double height;        // m above the hub, along the vertical
+};
+
+// Direction of the undisturbed current in the rotor frame, d = (cos γ cos τ, sin γ cos τ, sin τ), and the
+// vertical ẑ = (−cos γ sin τ, −sin γ sin τ, cos τ) (model.md §1, §6).
+struct FlowAxes {
+  double d[3], up[3];
+};
+FlowAxes flow_axes(double yaw, double tilt);
+
+ElementFrame element_frame(double r, double psi, double precone, const FlowAxes& axes);
+
+// Local inflow of one element at azimuth ψ: the sheared current projected on n and −e_t, plus Ωr cos Λ.
+LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFrame& f, const Environment& env,
+                            const OperatingPoint& op, const FlowAxes& axes);
+
+// Smallest cavitation margin σ + SF·cp_min over the elements of blade position ψ, at each element's
+// depth there (model.md §5); NaN when the site has no hub depth or a polar has no cp_min at that α.
+double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                             const std::vector<ElementState>& elements, double psi, double safety_factor);
+
+// Mean rotor loads over options.azimuths blade positions (model.md §6).
+struct RotorPerformance;
+RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                const BemOptions& options);
+
+// Element states of blade position ψ (rad), skew correction applied.
+std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                            const BemOptions& options, double psi);
+
+}  // namespace hydrobem

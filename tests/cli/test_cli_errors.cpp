@@ -1,0 +1,456 @@
+// The CLI on bad input: exit code 2, a message on stderr naming the file (or "command line") and the
+// field or option, and no output file written. Also --help, and `import aerodyn` end to end.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Catch::Contains;
+using hydrobem::test::run_cli;
+using hydrobem::test::source_path;
+using hydrobem::test::temp_dir;
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  REQUIRE(in);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  REQUIRE(out);
+  out << text;
+}
+
+std::vector<std::string> dir_listing(const fs::path& d) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+const std::string rm1 = source_path("blades/rm1.json");
+const std::string rm1_dat = source_path("blades/rm1/MHK_RM1_AeroDyn_Blade.dat");
+
+std::string rm1_airfoils() {
+  std::string s;
+  for (const char* a : {"NACA6_1000", "NACA6_0864", "NACA6_0629", "NACA6_0444", "NACA6_0329", "NACA6_0276",
+                        "NACA6_0259", "NACA6_0247", "NACA6_0240"})
+    s.append(" ").append(q(source_path(std::string("blades/rm1/airfoils/") + a + ".dat")));
+  return s;
+}
+
+// blades/bahaj2007.json with its polar path made absolute, for mutation.
+nlohmann::json bahaj() {
+  auto j = nlohmann::json::parse(slurp(source_path("blades/bahaj2007.json")));
+  for (auto& [name, a] : j["airfoils"].items()) a["file"] = source_path("blades/" + a["file"].get<std::string>());
+  return j;
+}
+
+// A blade file with chord -1 at station 3, in dir.
+std::string bad_blade(const std::string& dir) {
+  auto j = bahaj();
+  j["stations"][3]["chord_m"] = -1.0;
+  const std::string path = dir + "/bad_blade.json";
+  write_text(path, j.dump(2));
+  return path;
+}
+
+// Column → values of a curve CSV.
+std::map<std::string, std::vector<double>> columns(const std::string& csv) {
+  const auto rows = hydrobem::test::parse_csv(csv);
+  REQUIRE(rows.size() >= 2);
+  std::map<std::string, std::vector<double>> out;
+  for (std::size_t r = 1; r < rows.size(); ++r) {
+    REQUIRE(rows[r].size() == rows[0].size());
+    for (std::size_t c = 0; c < rows[0].size(); ++c) out[rows[0][c]].push_back(std::stod(rows[r][c]));
+  }
+  return out;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// --help
+
+TEST_CASE("cli: curve --help exits 0 and lists the options", "[cli][errors][help]") {
+  const auto r = run_cli("curve --help");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("--speed") && Contains("--tsr") && Contains("--rpm") && Contains("--pitch") &&
+                        Contains("--output") && Contains("start:stop:step"));
+}
+
+TEST_CASE("cli: loads --help exits 0 and lists the options", "[cli][errors][help]") {
+  const auto r = run_cli("loads --help");
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("--speed") && Contains("--tsr") && Contains("--pitch") && Contains("--output"));
+}
+
+TEST_CASE("cli: import --help and import aerodyn --help exit 0", "[cli][errors][help]") {
+  const auto a = run_cli("import --help");
+  CHECK(a.exit_code == 0);
+  CHECK_THAT(a.out, Contains("aerodyn"));
+  const auto b = run_cli("import aerodyn --help");
+  CHECK(b.exit_code == 0);
+  CHECK_THAT(b.out, Contains("--airfoils") && Contains("--blades") && Contains("--hub-radius") && Contains("--output"));
+}
+
+TEST_CASE("cli: no subcommand or an unknown option exits 2", "[cli][errors]") {
+  const auto a = run_cli("");
+  CHECK(a.exit_code == 2);
+  CHECK_FALSE(a.err.empty());
+  const auto b = run_cli("curve " + q(rm1) + " --tsr 5 --no-such-option");
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Contains("--no-such-option"));
+  CHECK(b.out.empty());
+  const auto c = run_cli("import");
+  CHECK(c.exit_code == 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Value lists
+
+TEST_CASE("cli: malformed LISTs exit 2 naming the option", "[cli][errors][list]") {
+  struct Case {
+    std::string option, value, part;
+  };
+  const std::vector<Case> cases = {
+      {"--tsr", "5:1:1", "must be >= its start"},
+      {"--tsr", "1:5:0", "must be > 0"},
+      {"--tsr", "1:5:-1", "must be > 0"},
+      {"--tsr", "1:5", "start:stop:step"},
+      {"--tsr", "1:2:3:4", "start:stop:step"},
+      {"--tsr", "a,b", "'a' is not a finite number"},
+      {"--tsr", "1,,2", "'1,,2'"},
+      {"--tsr", "3,", "'3,'"},
+      {"--pitch", "1e999", "'1e999' is not a finite number"},
+      {"--pitch", "nan", "'nan' is not a finite number"},
+      {"--speed", "2:x:1", "'x' is not a finite number"},
+      {"--rpm", "0:1e12:1", "more than 10^7 values"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.option << " " << c.value);
+    const auto r = run_cli("curve " + q(rm1) + " " + c.option + " " + q(c.value));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("command line: " + c.option + ": ") && Contains(c.part));
+    CHECK(r.out.empty());  // not even the header
+  }
+}
+
+TEST_CASE("cli: values outside their range exit 2 naming the option", "[cli][errors][list]") {
+  struct Case {
+    std::string args, option;
+  };
+  const std::vector<Case> cases = {
+      {"curve BLADE --speed 0", "--speed"},
+      {"curve BLADE --tsr -1", "--tsr"},
+      {"curve BLADE --pitch 200", "--pitch"},
+      {"curve BLADE --threads -1", "--threads"},
+      {"loads BLADE --speed 2 --tsr 2000", "--tsr"},
+      {"loads BLADE --speed -1 --tsr 5", "--speed"},
+  };
+  for (const auto& c : cases) {
+    std::string args = c.args;
+    args.replace(args.find("BLADE"), 5, q(rm1));
+    INFO(args);
+    const auto r = run_cli(args);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("command line: " + c.option));
+  }
+}
+
+TEST_CASE("cli: --tsr together with --rpm exits 2", "[cli][errors][list]") {
+  const auto r = run_cli("curve " + q(rm1) + " --tsr 5 --rpm 10");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("--tsr") && Contains("--rpm"));
+  CHECK(r.out.empty());
+}
+
+TEST_CASE("cli: loads with a non-numeric --tsr exits 2 naming it", "[cli][errors][list]") {
+  const auto r = run_cli("loads " + q(rm1) + " --speed 2 --tsr abc");
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("--tsr"));
+}
+
+TEST_CASE("cli: an empty LIST is an error - not the default grid", "[cli][errors][list]") {
+  // Known bug: cmd_curve.cpp treats an empty --tsr (and --rpm) as "not given" and silently runs the default
+  // grid 0.5:12:0.5 (exit 0, 24 rows): `--tsr "$UNSET_VARIABLE"` goes unnoticed.
+  for (const std::string option : {"--tsr", "--rpm"}) {
+    INFO(option);
+    const auto r = run_cli("curve " + q(rm1) + " " + option + " ''");
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(option));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Blade files
+
+TEST_CASE("cli: a missing blade file exits 2 naming it", "[cli][errors][blade]") {
+  const std::string dir = temp_dir("err-missing-blade");
+  const std::string path = dir + "/no_such_rotor.json";
+  const auto a = run_cli("curve " + q(path) + " --tsr 5");
+  CHECK(a.exit_code == 2);
+  CHECK_THAT(a.err, Contains(path) && Contains("cannot open"));
+  CHECK(a.out.empty());
+  const auto b = run_cli("loads " + q(path) + " --speed 2 --tsr 5");
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Contains(path));
+}
+
+TEST_CASE("cli: a bad blade file exits 2 naming the file and the pointer", "[cli][errors][blade]") {
+  const std::string dir = temp_dir("err-bad-blade");
+  const std::string path = bad_blade(dir);
+  const auto a = run_cli("curve " + q(path) + " --tsr 5");
+  CHECK(a.exit_code == 2);
+  CHECK_THAT(a.err, Contains(path + ": /stations/3/chord_m: must be > 0"));
+  CHECK(a.out.empty());
+  const auto b = run_cli("loads " + q(path) + " --speed 2 --tsr 5");
+  CHECK(b.exit_code == 2);
+  CHECK_THAT(b.err, Contains(path + ": /stations/3/chord_m"));
+}
+
+TEST_CASE("cli: every problem of a blade file is printed - one line each", "[cli][errors][blade]") {
+  const std::string dir = temp_dir("err-multi");
+  auto j = bahaj();
+  j["stations"][1]["chord_m"] = 0.0;
+  j["stations"][4]["chord_m"] = -2.0;
+  j["rotor"]["blades"] = 0;
+  write_text(dir + "/blade.json", j.dump(2));
+  const auto r = run_cli("curve blade.json --tsr 5", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("blade.json: /stations/1/chord_m") && Contains("blade.json: /stations/4/chord_m") &&
+                        Contains("blade.json: /rotor/blades"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 3);
+}
+
+TEST_CASE("cli: a bad polar exits 2 naming the polar file and line", "[cli][errors][blade]") {
+  const std::string dir = temp_dir("err-bad-polar");
+  auto j = bahaj();
+  j["airfoils"]["NACA63815"]["file"] = "foil.csv";
+  write_text(dir + "/blade.json", j.dump(2));
+  write_text(dir + "/foil.csv", "alpha_deg,cl,cd\n-180,0,0.01\n0,zero,0.01\n180,0,0.01\n");
+  const auto r = run_cli("curve blade.json --tsr 5", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("foil.csv: line 3"));
+}
+
+TEST_CASE("cli: a polar the 360-degree extension cannot handle exits 2 naming the file", "[cli][errors][blade]") {
+  // Known bug: a valid polar whose cl maximum does not lie in (0, 90) degrees (here a symmetric section
+  // with cl = 0 on -10..10 degrees) passes read_blade_file; then extend_360 throws std::invalid_argument
+  // inside make_rotor and the CLI exits 1 with "hydrobem: error: extend_360: the matching angle must lie
+  // in (0°, 90°)" - naming neither the polar file nor the airfoil.
+  const std::string dir = temp_dir("err-extend");
+  auto j = bahaj();
+  j["airfoils"]["NACA63815"]["file"] = "round.csv";
+  write_text(dir + "/blade.json", j.dump(2));
+  write_text(dir + "/round.csv", "alpha_deg,cl,cd\n-10,0,0.5\n-5,0,0.5\n0,0,0.5\n5,0,0.5\n10,0,0.5\n");
+  const auto r = run_cli("curve blade.json --tsr 5", dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("round.csv") || Contains("NACA63815"));
+}
+
+TEST_CASE("cli: a number too large for a double in a blade file exits 2 naming the file", "[cli][errors][blade]") {
+  // Known bug: nlohmann's out_of_range.406 ("number overflow parsing '1e400'") is not turned into an
+  // InputError; the CLI exits 1 with "hydrobem: error: [json.exception.out_of_range.406] ...".
+  const std::string dir = temp_dir("err-overflow");
+  auto j = bahaj();
+  j["rotor"]["tip_radius_m"] = 123456.5;
+  std::string text = j.dump(2);
+  text.replace(text.find("123456.5"), 8, "1e400");
+  write_text(dir + "/blade.json", text);
+  const auto r = run_cli("curve blade.json --tsr 5", dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("blade.json"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// No partial output
+
+TEST_CASE("cli: -o with bad input writes no file", "[cli][errors][output]") {
+  const std::string dir = temp_dir("err-no-output");
+  const std::string blade = bad_blade(dir);
+  SECTION("bad blade file") {
+    const auto r = run_cli("curve " + q(blade) + " --tsr 5 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  SECTION("bad LIST") {
+    const auto r = run_cli("curve " + q(rm1) + " --tsr 5:1:1 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  SECTION("loads with a bad blade file") {
+    const auto r = run_cli("loads " + q(blade) + " --speed 2 --tsr 5 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  CHECK_FALSE(fs::exists(dir + "/out.csv"));
+  CHECK(dir_listing(dir) == std::vector<std::string>{"bad_blade.json"});  // no temporary left either
+}
+
+TEST_CASE("cli: -o with bad input leaves an existing file untouched", "[cli][errors][output]") {
+  const std::string dir = temp_dir("err-keep-output");
+  const std::string blade = bad_blade(dir);
+  const std::string before = "this file was here before\n1,2,3\n";
+  write_text(dir + "/out.csv", before);
+  SECTION("bad blade file") {
+    const auto r = run_cli("curve " + q(blade) + " --tsr 5 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  SECTION("bad LIST") {
+    const auto r = run_cli("curve " + q(rm1) + " --pitch 1e999 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  SECTION("--tsr with --rpm") {
+    const auto r = run_cli("curve " + q(rm1) + " --tsr 5 --rpm 3 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  SECTION("import aerodyn with a bad BlAFID") {
+    std::string text = slurp(rm1_dat);
+    text.replace(text.find("1.704       6"), 13, "1.704       12");
+    write_text(dir + "/blade.dat", text);
+    const auto r = run_cli("import aerodyn blade.dat --airfoils" + rm1_airfoils() + " --blades 2 --hub-radius 1 -o out.csv", dir);
+    CHECK(r.exit_code == 2);
+  }
+  CHECK(slurp(dir + "/out.csv") == before);
+}
+
+TEST_CASE("cli: -o with good input replaces the file (control for the cases above)", "[cli][errors][output]") {
+  const std::string dir = temp_dir("err-replace-output");
+  write_text(dir + "/out.csv", "old\n");
+  const auto r = run_cli("curve " + q(rm1) + " --tsr 5 -o out.csv", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(dir + "/out.csv").rfind("speed_mps,tsr,rpm,", 0) == 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// import aerodyn
+
+TEST_CASE("cli: import aerodyn with BlAFID beyond the --airfoils exits 2 naming the line", "[cli][errors][import]") {
+  const std::string dir = temp_dir("err-import-afid");
+  SECTION("one node names airfoil 12 of 9") {
+    std::string text = slurp(rm1_dat);
+    text.replace(text.find("1.704       6"), 13, "1.704       12");  // node 7, line 13
+    write_text(dir + "/blade.dat", text);
+    const auto r = run_cli("import aerodyn blade.dat --airfoils" + rm1_airfoils() + " --blades 2 --hub-radius 1 -o out.json", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("blade.dat: line 13: BlAFID = 12") && Contains("9 --airfoils"));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  SECTION("only five airfoils for ids up to 9: lines 13 to 38") {
+    std::string five;
+    for (const char* a : {"NACA6_1000", "NACA6_0864", "NACA6_0629", "NACA6_0444", "NACA6_0329"})
+      five.append(" ").append(q(source_path(std::string("blades/rm1/airfoils/") + a + ".dat")));
+    const auto r = run_cli("import aerodyn " + q(rm1_dat) + " --airfoils" + five + " --blades 2 --hub-radius 1 -o out.json", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(rm1_dat + ": line 13: BlAFID = 6") && Contains(rm1_dat + ": line 38: BlAFID = 9"));
+    CHECK_THAT(r.err, !Contains("line 12:"));
+  }
+  CHECK_FALSE(fs::exists(dir + "/out.json"));
+}
+
+TEST_CASE("cli: import aerodyn input errors exit 2", "[cli][errors][import]") {
+  const std::string dir = temp_dir("err-import-misc");
+  const std::string base = " --airfoils" + rm1_airfoils() + " -o out.json";
+  SECTION("--blades 0") {
+    const auto r = run_cli("import aerodyn " + q(rm1_dat) + base + " --blades 0 --hub-radius 1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--blades"));
+  }
+  SECTION("negative --hub-radius") {
+    const auto r = run_cli("import aerodyn " + q(rm1_dat) + base + " --blades 2 --hub-radius -1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--hub-radius"));
+  }
+  SECTION("missing AeroDyn file") {
+    const auto r = run_cli("import aerodyn no_such.dat" + base + " --blades 2 --hub-radius 1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("no_such.dat"));
+  }
+  SECTION("missing airfoil file") {
+    const auto r = run_cli("import aerodyn " + q(rm1_dat) + " --airfoils" + rm1_airfoils() +
+                               " missing_foil.dat -o out.json --blades 2 --hub-radius 1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("missing_foil.dat"));
+  }
+  SECTION("non-numeric BlChord") {
+    std::string text = slurp(rm1_dat);
+    text.replace(text.find("1.704"), 5, "1.7O4");
+    write_text(dir + "/blade.dat", text);
+    const auto r = run_cli("import aerodyn blade.dat" + base + " --blades 2 --hub-radius 1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("blade.dat: line 13: BlChord"));
+  }
+  SECTION("spans not increasing") {
+    std::string text = slurp(rm1_dat);
+    text.replace(text.find("1.650     0.00"), 14, "1.350     0.00");  // node 7 = node 6
+    write_text(dir + "/blade.dat", text);
+    const auto r = run_cli("import aerodyn blade.dat" + base + " --blades 2 --hub-radius 1", dir);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("blade.dat: line 13") && Contains("strictly increasing"));
+  }
+  CHECK_FALSE(fs::exists(dir + "/out.json"));
+}
+
+TEST_CASE("cli: import aerodyn of the RM1 blade reproduces blades/rm1.json", "[cli][import]") {
+  const std::string dir = temp_dir("import-rm1");
+  const auto imp = run_cli("import aerodyn " + q(rm1_dat) + " --airfoils" + rm1_airfoils() +
+                               " --blades 2 --hub-radius 1.0 --hub-depth 20 --water-depth 50 -o rm1_imported.json",
+                           dir);
+  INFO(imp.err);
+  REQUIRE(imp.exit_code == 0);
+  REQUIRE(fs::exists(dir + "/rm1_imported.json"));
+
+  // The written file has the geometry of the shipped one.
+  const auto a = nlohmann::json::parse(slurp(dir + "/rm1_imported.json"));
+  const auto b = nlohmann::json::parse(slurp(rm1));
+  CHECK(a["rotor"]["blades"] == 2);
+  CHECK(a["rotor"]["tip_radius_m"].get<double>() == Approx(10.0).epsilon(1e-14));
+  CHECK(a["rotor"]["hub_radius_m"].get<double>() == 1.0);
+  REQUIRE(a["stations"].size() == 32);
+  REQUIRE(b["stations"].size() == 32);
+  for (std::size_t i = 0; i < 32; ++i) {
+    INFO("station " << i);
+    CHECK(a["stations"][i]["r_m"].get<double>() == Approx(b["stations"][i]["r_m"].get<double>()).epsilon(1e-14));
+    CHECK(a["stations"][i]["chord_m"].get<double>() == b["stations"][i]["chord_m"].get<double>());
+    CHECK(a["stations"][i]["twist_deg"].get<double>() == Approx(b["stations"][i]["twist_deg"].get<double>()).epsilon(1e-14));
+    CHECK(a["stations"][i]["airfoil"] == b["stations"][i]["airfoil"]);
+  }
+  CHECK(a["airfoils"].size() == 9);
+
+  // It runs, from another working directory too (airfoil paths are relative to the file).
+  const auto run_a = run_cli("curve " + q(dir + "/rm1_imported.json") + " --tsr 6", source_path("tests"));
+  const auto run_b = run_cli("curve " + q(rm1) + " --tsr 6");
+  INFO(run_a.err);
+  REQUIRE(run_a.exit_code == 0);
+  REQUIRE(run_b.exit_code == 0);
+  const auto ca = columns(run_a.out), cb = columns(run_b.out);
+  REQUIRE(ca.size() == cb.size());
+  for (const char* col : {"cp", "ct", "cq", "power_W", "thrust_N", "torque_Nm", "rpm"}) {
+    INFO(col);
+    REQUIRE(ca.count(col) == 1);
+    REQUIRE(cb.count(col) == 1);
+    REQUIRE(ca.at(col).size() == 1);
+    REQUIRE(cb.at(col).size() == 1);
+    const double x = ca.at(col)[0], y = cb.at(col)[0];
+    CHECK(std::isfinite(x));
+    CHECK(std::fabs(x - y) <= 1e-12 * std::fabs(y));
+  }
+  CHECK(ca.at("cp")[0] > 0.3);  // a working rotor at its design TSR, not a trivially equal zero
+}
