@@ -20,7 +20,10 @@ hydrobem_test(unit_tests
   unit/test_solve.cpp
   unit/test_polar_file.cpp
   unit/test_blade_file.cpp
-  unit/test_aerodyn_blade.cpp)
+  unit/test_aerodyn_blade.cpp
+  unit/test_current.cpp
+  unit/test_off_axis.cpp
+  unit/test_cavitation.cpp)
 hydrobem_test(regression_tests regression/test_nrel5mw_ccblade.cpp)
 hydrobem_test(cli_tests cli/test_cli.cpp cli/test_cli_errors.cpp cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)
