@@ -17,4 +17,5 @@ hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydro
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
+               hydrobem/io/profile_file.cpp
                DEPS hydrobem::bem nlohmann_json::nlohmann_json)

@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/output.hpp"
+#include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/text.hpp"
 
 namespace hydrobem::cli {
@@ -62,10 +64,69 @@ BemOptions ModelFlags::options() const {
   return o;
 }
 
+void InflowFlags::add_to(CLI::App& app) {
+  app.add_option("--shear", shear, "Current profile: uniform, power:ALPHA (1/ALPHA law), log:Z0 (roughness m), table:FILE.csv (z_m,speed_mps)")
+      ->default_str("uniform");
+  app.add_option("--hub-depth", hub_depth, "Hub depth below the mean free surface (m); overrides the blade file");
+  app.add_option("--water-depth", water_depth, "Water depth (m); overrides the blade file");
+  app.add_option("--azimuths", azimuths, "Blade positions averaged in off-axis flow (model.md §6)")->default_str("16");
+  app.add_option("--skew", skew, "Skewed-wake correction")->check(CLI::IsMember({"pitt-peters", "none"}))->default_str("pitt-peters");
+  app.add_option("--cavitation-sf", cavitation_sf, "Cavitation safety factor SF >= 1 (model.md §5)")->default_str("1");
+}
+
+void InflowFlags::apply(BemOptions& o) const {
+  if (azimuths < 1 || azimuths > 3600) bad("--azimuths", "must lie within [1, 3600] (got " + std::to_string(azimuths) + ")");
+  o.azimuths = azimuths;
+  o.skew = skew == "none" ? SkewModel::none : SkewModel::pitt_peters;
+  if (cavitation_sf) {
+    require_range(*cavitation_sf, "--cavitation-sf", 1.0, 100.0);
+    o.cavitation_safety_factor = *cavitation_sf;
+  }
+}
+
+Environment InflowFlags::environment(const io::BladeFile& file) const {
+  Environment env{file.fluid, file.site, {}};
+  if (hub_depth) {
+    require_range(*hub_depth, "--hub-depth", 0.0, 1e5);
+    env.site.hub_depth = hub_depth;
+  }
+  if (water_depth) {
+    require_range(*water_depth, "--water-depth", 0.0, 1e5);
+    env.site.water_depth = water_depth;
+  }
+  const auto colon = shear.find(':');
+  const std::string kind = shear.substr(0, colon), arg = colon == std::string::npos ? "" : shear.substr(colon + 1);
+  const auto value = [&] {
+    const auto v = io::parse_number(arg);
+    if (!v) bad("--shear", "expected a number after '" + kind + ":' (got '" + shear + "')");
+    return *v;
+  };
+  if (kind == "uniform" && arg.empty()) env.profile.kind = ProfileKind::uniform;
+  else if (kind == "power") env.profile.kind = ProfileKind::power_law, env.profile.exponent = value();
+  else if (kind == "log") env.profile.kind = ProfileKind::logarithmic, env.profile.roughness_length = value();
+  else if (kind == "table" && !arg.empty()) env.profile = io::read_profile_table(arg);
+  else bad("--shear", "expected uniform, power:ALPHA, log:Z0 or table:FILE.csv (got '" + shear + "')");
+  for (const auto& why : profile_problems(env.profile, env.site)) bad("--shear", why);
+  return env;
+}
+
+void append_cell(std::string& row, double v) {
+  if (!std::isnan(v)) io::append_number(row, v);
+}
+
 LoadedRotor load_rotor(const std::string& path) {
   LoadedRotor out{io::read_blade_file(path), {}};
   out.rotor = make_rotor(out.file.blade);
   return out;
+}
+
+std::string cavitation_unavailable_reason(const LoadedRotor& lr, const Environment& env) {
+  if (!env.site.hub_depth) return "no hub depth (set /rotor/hub_depth_m in the blade file or --hub-depth)";
+  std::string names;
+  for (const auto& p : lr.file.blade.airfoils)
+    if (!p.has_cp_min()) names += (names.empty() ? "" : ", ") + p.name;
+  if (!names.empty()) return "no cp_min in the polars of " + names;
+  return "cp_min is not tabulated at the angles of attack reached (beyond the polar data)";
 }
 
 void set_threads(int threads) {

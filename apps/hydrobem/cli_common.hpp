@@ -2,10 +2,12 @@
 // Pieces every subcommand shares: value lists, model flags, loading a rotor, threads.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hydrobem/bem/options.hpp"
+#include "hydrobem/inflow/environment.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/io/blade_file.hpp"
 
@@ -21,14 +23,33 @@ struct ModelFlags {
   BemOptions options() const;
 };
 
+// Inflow and site flags shared by curve and loads (model.md §5, §6, §8).
+struct InflowFlags {
+  std::string shear = "uniform";  // uniform | power:ALPHA | log:Z0 | table:FILE.csv
+  std::optional<double> hub_depth, water_depth;
+  int azimuths = 16;
+  std::string skew = "pitt-peters";
+  std::optional<double> cavitation_sf;
+  void add_to(CLI::App& app);
+  void apply(BemOptions& options) const;
+  // The blade file's fluid and site, the flags' overrides and the current profile, all checked.
+  Environment environment(const io::BladeFile& file) const;
+};
+
 struct LoadedRotor {
   io::BladeFile file;
   Rotor rotor;
 };
 LoadedRotor load_rotor(const std::string& path);
 
+// Why a cavitation margin cannot be computed for this rotor and site ("" when it can).
+std::string cavitation_unavailable_reason(const LoadedRotor& rotor, const Environment& env);
+
 // Sets the OpenMP thread count (0: the runtime's default).
 void set_threads(int threads);
+
+// A cell of a CSV row: the shortest exact number, or empty for NaN (unavailable).
+void append_cell(std::string& row, double v);
 
 // Throws InputError("command line", option, ...) unless v is finite and inside [lo, hi].
 void require_range(double v, const std::string& option, double lo, double hi);

@@ -1,10 +1,11 @@
-// hydrobem curve: performance table over speed × (TSR | rpm) × pitch (model.md §3), computed in
-// parallel chunk by chunk and streamed in grid order, so the output is the same for any thread count.
+// hydrobem curve: performance table over speed × (TSR | rpm) × pitch × yaw × tilt (model.md §3, §6),
+// computed in parallel chunk by chunk and streamed in grid order, so the output is the same for any
+// thread count and memory stays constant.
 #include <cmath>
 #include <exception>
 #include <memory>
-#include <optional>
 #include <omp.h>
+#include <optional>
 
 #include "cli_common.hpp"
 #include "hydrobem/bem/solve.hpp"
@@ -18,71 +19,102 @@ namespace {
 
 struct CurveArgs {
   std::string blade, output = "-";
-  std::string speed = "2.0", tsr = "0.5:12:0.5", pitch = "0";
-  std::optional<std::string> rpm;  // given instead of --tsr
+  std::string speed = "2.0", tsr = "0.5:12:0.5", pitch = "0", yaw = "0";
+  std::optional<std::string> rpm, tilt;  // rpm instead of --tsr; tilt defaults to the blade file's
   ModelFlags model;
+  InflowFlags inflow;
   int threads = 0;
   bool strict = false, progress = false;
 };
 
 constexpr const char* header =
-    "speed_mps,tsr,rpm,pitch_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,converged,unconverged_elements\n";
+    "speed_mps,tsr,rpm,pitch_deg,yaw_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,fy_N,fz_N,tilt_moment_Nm,"
+    "yaw_moment_Nm,root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg\n";
+
+// The grid, fastest index last: speed, TSR/rpm, pitch, yaw, tilt.
+struct Grid {
+  std::vector<double> speed, x, pitch, yaw, tilt;
+  std::size_t size() const { return speed.size() * x.size() * pitch.size() * yaw.size() * tilt.size(); }
+  struct Index { std::size_t s, x, p, y, t; };
+  Index at(std::size_t k) const {
+    Index i{};
+    i.t = k % tilt.size(), k /= tilt.size();
+    i.y = k % yaw.size(), k /= yaw.size();
+    i.p = k % pitch.size(), k /= pitch.size();
+    i.x = k % x.size(), k /= x.size();
+    i.s = k;
+    return i;
+  }
+};
 
 int run(const CurveArgs& a) {
-  const auto speeds = parse_list(a.speed, "--speed");
-  for (double u : speeds) require_range(u, "--speed", 1e-6, 1e3);
+  Grid g;
   const bool by_rpm = a.rpm.has_value();
-  const auto xs = by_rpm ? parse_list(*a.rpm, "--rpm") : parse_list(a.tsr, "--tsr");
-  for (double x : xs) require_range(x, by_rpm ? "--rpm" : "--tsr", 0.0, by_rpm ? 1e5 : 1e3);
-  const auto pitches = parse_list(a.pitch, "--pitch");
-  for (double p : pitches) require_range(p, "--pitch", -180.0, 180.0);
+  g.speed = parse_list(a.speed, "--speed");
+  for (double u : g.speed) require_range(u, "--speed", 1e-6, 1e3);
+  g.x = by_rpm ? parse_list(*a.rpm, "--rpm") : parse_list(a.tsr, "--tsr");
+  for (double x : g.x) require_range(x, by_rpm ? "--rpm" : "--tsr", 0.0, by_rpm ? 1e5 : 1e3);
+  g.pitch = parse_list(a.pitch, "--pitch");
+  for (double p : g.pitch) require_range(p, "--pitch", -180.0, 180.0);
+  g.yaw = parse_list(a.yaw, "--yaw");
+  for (double y : g.yaw) require_range(y, "--yaw", -89.0, 89.0);
   set_threads(a.threads);
-  const BemOptions options = a.model.options();
+  BemOptions options = a.model.options();
+  a.inflow.apply(options);
   const LoadedRotor lr = load_rotor(a.blade);
+  g.tilt = a.tilt ? parse_list(*a.tilt, "--tilt") : std::vector<double>{lr.file.blade.tilt / deg};
+  for (double t : g.tilt) require_range(t, "--tilt", -89.0, 89.0);
+  const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
-  const Fluid& fluid = lr.file.fluid;
   const double R = rotor.disc_radius();
+  const std::size_t total = g.size();
+  if (total > 1'000'000'000) throw InputError("command line", "", "the grid has more than 10^9 points");
 
-  const std::size_t n_x = xs.size(), n_p = pitches.size(), total = speeds.size() * n_x * n_p;
-  const auto point = [&](std::size_t k) {
-    const double u = speeds[k / (n_x * n_p)], x = xs[(k / n_p) % n_x], p = pitches[k % n_p];
+  const auto point = [&](const Grid::Index& i) {
+    const double u = g.speed[i.s], x = g.x[i.x];
     const double omega = by_rpm ? x * 2.0 * pi / 60.0 : x * u / R;
-    return OperatingPoint{u, omega, p * deg};
+    return OperatingPoint{u, omega, g.pitch[i.p] * deg, g.yaw[i.y] * deg, g.tilt[i.t] * deg};
   };
 
   io::OutputFile out(a.output);
   out.write(header);
   Progress progress("curve", total, a.progress);
-  // Rows are solved and formatted in parallel, then written in grid order: constant memory,
-  // and the same bytes for any thread count.
+  // Rows are solved and formatted in parallel, then written in grid order.
   constexpr std::size_t chunk = 4096;
   std::vector<std::string> rows(std::min(chunk, total));
-  std::vector<char> row_converged(rows.size());
+  std::vector<char> row_converged(rows.size()), row_margin(rows.size());
   std::string text;
-  std::size_t unconverged = 0;
+  std::size_t unconverged = 0, no_margin = 0;
   for (std::size_t start = 0; start < total; start += chunk) {
     const std::size_t n = std::min(chunk, total - start);
     std::exception_ptr failure;
 #pragma omp parallel for schedule(dynamic, 8)
     for (std::size_t i = 0; i < n; ++i) {
       try {
-        const std::size_t k = start + i;
-        const OperatingPoint op = point(k);
-        const RotorPerformance r = solve(rotor, fluid, op, options);
-        const double x = xs[(k / n_p) % n_x];  // the grid values are echoed exactly
+        const Grid::Index idx = g.at(start + i);
+        const OperatingPoint op = point(idx);
+        const RotorPerformance r = solve(rotor, env, op, options);
+        const double x = g.x[idx.x];  // the grid values are echoed exactly
         const double fields[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
-                                 pitches[k % n_p], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque};
+                                 g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
+                                 r.tilt_moment, r.yaw_moment, r.root_flap_moment_range};
         std::string& row = rows[i];
         row.clear();
         for (double f : fields) {
-          if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(k));
+          if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
           io::append_number(row, f);
           row += ',';
         }
+        const bool has_margin = !std::isnan(r.min_cavitation_margin);
+        append_cell(row, r.min_cavitation_margin);
+        row += has_margin ? (r.min_cavitation_margin < 0.0 ? ",1," : ",0,") : ",,";
         row += r.converged() ? "1," : "0,";
         row += std::to_string(r.unconverged_elements);
+        row += ',';
+        io::append_number(row, g.tilt[idx.t]);
         row += '\n';
         row_converged[i] = r.converged();
+        row_margin[i] = has_margin;
       } catch (...) {
 #pragma omp critical
         failure = std::current_exception();
@@ -93,12 +125,16 @@ int run(const CurveArgs& a) {
     for (std::size_t i = 0; i < n; ++i) {
       text += rows[i];
       unconverged += row_converged[i] ? 0 : 1;
+      no_margin += row_margin[i] ? 0 : 1;
     }
     out.write(text);
     progress.update(start + n);
   }
   out.commit();
   progress.finish();
+  if (a.inflow.cavitation_sf && no_margin > 0)
+    std::fprintf(stderr, "hydrobem curve: cavitation margin unavailable at %zu of %zu points: %s\n", no_margin, total,
+                 cavitation_unavailable_reason(lr, env).c_str());
   if (unconverged > 0) {
     std::fprintf(stderr, "hydrobem curve: %zu of %zu points have unconverged elements (converged = 0)\n", unconverged, total);
     if (a.strict) return 3;
@@ -110,19 +146,25 @@ int run(const CurveArgs& a) {
 
 Command add_curve(CLI::App& root) {
   auto args = std::make_shared<CurveArgs>();
-  CLI::App* app = root.add_subcommand("curve", "Cp, Ct, Cq table over current speed, TSR or rpm, and pitch");
+  CLI::App* app = root.add_subcommand("curve", "Cp, Ct, Cq and hub loads over speed, TSR or rpm, pitch, yaw and tilt");
   app->add_option("blade", args->blade, "Blade file (JSON)")->required();
-  app->add_option("--speed", args->speed, "Current speed LIST (m/s)")->default_str("2.0");
+  app->add_option("--speed,--speeds", args->speed, "Current speed at the hub LIST (m/s)")->default_str("2.0");
   auto* tsr = app->add_option("--tsr", args->tsr, "Tip-speed ratio LIST")->default_str("0.5:12:0.5");
   auto* rpm = app->add_option("--rpm", args->rpm, "Rotor speed LIST (rpm), instead of --tsr");
   tsr->excludes(rpm);
   app->add_option("--pitch", args->pitch, "Blade pitch LIST (deg, toward feather > 0)")->default_str("0");
+  app->add_option("--yaw", args->yaw, "Yaw LIST (deg): current U (cos, sin, 0) in the rotor frame")->default_str("0");
+  app->add_option("--tilt", args->tilt, "Tilt LIST (deg), default the blade file's tilt_deg");
   args->model.add_to(*app);
+  args->inflow.add_to(*app);
   app->add_option("--threads", args->threads, "Worker threads (0: all cores)")->default_str("0");
   app->add_flag("--strict", args->strict, "Exit with code 3 when any point has unconverged elements");
   app->add_flag("--progress", args->progress, "Show progress on stderr even when it is not a terminal");
   app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
-  app->footer("LIST is start:stop:step (inclusive), a,b,c or one value. Rows run over speed, then TSR/rpm, then pitch.");
+  app->footer(
+      "LIST is start:stop:step (inclusive), a,b,c or one value. Rows run over speed, then TSR/rpm, pitch, yaw and\n"
+      "tilt (fastest). Axial uniform points use the axial solver; others average --azimuths blade positions.\n"
+      "min_cavitation_margin is empty where a polar has no cp_min or the site has no hub depth.");
   return {app, [args] { return run(*args); }};
 }
 

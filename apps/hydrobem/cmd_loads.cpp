@@ -1,8 +1,11 @@
-// hydrobem loads: the element states of one operating point (model.md §3).
+// hydrobem loads: the element states of one operating point at one blade position (model.md §3, §5, §6).
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
 #include "cli_common.hpp"
+#include "hydrobem/bem/cavitation.hpp"
+#include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/io/output.hpp"
@@ -13,8 +16,10 @@ namespace {
 
 struct LoadsArgs {
   std::string blade, output = "-";
-  double speed = 2.0, tsr = 0.0, pitch = 0.0;
+  double speed = 2.0, tsr = 0.0, pitch = 0.0, yaw = 0.0, azimuth = 0.0;
+  std::optional<double> tilt;
   ModelFlags model;
+  InflowFlags inflow;
   bool strict = false;
 };
 
@@ -22,27 +27,55 @@ int run(const LoadsArgs& a) {
   require_range(a.speed, "--speed", 1e-6, 1e3);
   require_range(a.tsr, "--tsr", 0.0, 1e3);
   require_range(a.pitch, "--pitch", -180.0, 180.0);
+  require_range(a.yaw, "--yaw", -89.0, 89.0);
+  require_range(a.azimuth, "--azimuth", -360.0, 360.0);
+  BemOptions options = a.model.options();
+  a.inflow.apply(options);
   const LoadedRotor lr = load_rotor(a.blade);
-  const OperatingPoint op{a.speed, a.tsr * a.speed / lr.rotor.disc_radius(), a.pitch * deg};
-  const auto states = solve_elements(lr.rotor, lr.file.fluid, op, a.model.options());
+  const double tilt = a.tilt.value_or(lr.file.blade.tilt / deg);
+  require_range(tilt, "--tilt", -89.0, 89.0);
+  const Environment env = a.inflow.environment(lr.file);
+  const Rotor& rotor = lr.rotor;
+  const OperatingPoint op{a.speed, a.tsr * a.speed / rotor.disc_radius(), a.pitch * deg, a.yaw * deg, tilt * deg};
+  const double psi = a.azimuth * deg;
+  // One blade position; in axial uniform flow every position gives these element states (§3 = §6).
+  const auto states = solve_elements_at(rotor, env, op, options, psi);
+  const FlowAxes axes = flow_axes(op.yaw, op.tilt);
 
-  std::string text = "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged\n";
+  std::string text =
+      "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged,"
+      "sigma,cp_min,cavitation_margin\n";
   int unconverged = 0;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const ElementState& s = states[i];
-    const double fields[] = {lr.rotor.elements[i].r, s.a, s.ap, s.phi / deg, s.alpha / deg, s.cl, s.cd, s.re, s.F,
+    const double fields[] = {rotor.elements[i].r, s.a, s.ap, s.phi / deg, s.alpha / deg, s.cl, s.cd, s.re, s.F,
                              s.normal_force, s.tangential_force, s.inflow_speed};
     for (double f : fields) {
       if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite element state at element " + std::to_string(i));
       io::append_number(text, f);
       text += ',';
     }
-    text += s.converged() ? "1\n" : "0\n";
+    text += s.converged() ? "1," : "0,";
+    // Cavitation at this position's depth (model.md §5); empty where unavailable.
+    double sigma = std::nan(""), cp_min = std::nan("");
+    if (env.site.hub_depth && s.inflow_speed > 0.0)
+      sigma = cavitation_number(env.fluid, *env.site.hub_depth - element_frame(rotor.elements[i].r, psi, rotor.precone, axes).height,
+                                s.inflow_speed);
+    if (rotor.elements[i].polar.has_cp_min()) cp_min = rotor.elements[i].polar.lookup(s.alpha, s.re).cp_min;
+    append_cell(text, sigma);
+    text += ',';
+    append_cell(text, cp_min);
+    text += ',';
+    append_cell(text, cavitation_margin(sigma, cp_min, options.cavitation_safety_factor));
+    text += '\n';
     unconverged += s.converged() ? 0 : 1;
   }
   io::OutputFile out(a.output);
   out.write(text);
   out.commit();
+  if (a.inflow.cavitation_sf && (!env.site.hub_depth || !std::all_of(rotor.elements.begin(), rotor.elements.end(),
+                                                                     [](const Element& e) { return e.polar.has_cp_min(); })))
+    std::fprintf(stderr, "hydrobem loads: cavitation margin unavailable: %s\n", cavitation_unavailable_reason(lr, env).c_str());
   if (unconverged > 0) {
     std::fprintf(stderr, "hydrobem loads: %d of %zu elements did not converge (converged = 0)\n", unconverged, states.size());
     if (a.strict) return 3;
@@ -54,12 +87,16 @@ int run(const LoadsArgs& a) {
 
 Command add_loads(CLI::App& root) {
   auto args = std::make_shared<LoadsArgs>();
-  CLI::App* app = root.add_subcommand("loads", "Element states and loads along the blade at one operating point");
+  CLI::App* app = root.add_subcommand("loads", "Element states, loads and cavitation along the blade at one operating point");
   app->add_option("blade", args->blade, "Blade file (JSON)")->required();
-  app->add_option("--speed", args->speed, "Current speed (m/s)")->required();
+  app->add_option("--speed", args->speed, "Current speed at the hub (m/s)")->required();
   app->add_option("--tsr", args->tsr, "Tip-speed ratio")->required();
   app->add_option("--pitch", args->pitch, "Blade pitch (deg, toward feather > 0)")->default_str("0");
+  app->add_option("--yaw", args->yaw, "Yaw (deg)")->default_str("0");
+  app->add_option("--tilt", args->tilt, "Tilt (deg), default the blade file's tilt_deg");
+  app->add_option("--azimuth", args->azimuth, "Blade position (deg, 0 = blade up, increasing with rotation)")->default_str("0");
   args->model.add_to(*app);
+  args->inflow.add_to(*app);
   app->add_flag("--strict", args->strict, "Exit with code 3 when any element did not converge");
   app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
   return {app, [args] { return run(*args); }};

@@ -10,7 +10,9 @@ using namespace hydrobem::test;
 
 namespace {
 const std::string curve_header =
-    "speed_mps,tsr,rpm,pitch_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,converged,unconverged_elements";
+    "speed_mps,tsr,rpm,pitch_deg,yaw_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,fy_N,fz_N,tilt_moment_Nm,yaw_moment_Nm,"
+    "root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg";
+constexpr std::size_t n_columns = 21, col_converged = 18, col_unconverged = 19;
 
 bool all_finite(const std::vector<std::string>& row, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
@@ -56,11 +58,11 @@ TEST_CASE("curve over TSR 0:20:0.1 x pitch -10:40:1 finishes with finite rows an
     REQUIRE(rows.size() == 1 + 201 * 51);
     std::size_t flagged = 0;
     for (std::size_t i = 1; i < rows.size(); ++i) {
-      REQUIRE(rows[i].size() == 12);
-      REQUIRE(all_finite(rows[i], 10));
-      REQUIRE((rows[i][10] == "1" || rows[i][10] == "0"));
-      REQUIRE((rows[i][10] == "1") == (rows[i][11] == "0"));
-      flagged += rows[i][10] == "0";
+      REQUIRE(rows[i].size() == n_columns);
+      REQUIRE(all_finite(rows[i], 16));
+      REQUIRE((rows[i][col_converged] == "1" || rows[i][col_converged] == "0"));
+      REQUIRE((rows[i][col_converged] == "1") == (rows[i][col_unconverged] == "0"));
+      flagged += rows[i][col_converged] == "0";
     }
     // Unconverged points, if any, are announced on stderr with their count.
     if (flagged > 0) CHECK_THAT(r.err, Catch::Contains(std::to_string(flagged) + " of "));
@@ -77,7 +79,7 @@ TEST_CASE("curve --rpm echoes the rpm grid and derives the TSR", "[cli][curve]")
   CHECK(std::stod(rows[2][1]) == Approx(11.5 * 2 * M_PI / 60 * 10 / 2).epsilon(1e-14));
 }
 
-TEST_CASE("-o writes the file and nothing to stdout", "[cli][curve]") {
+TEST_CASE("curve with -o writes the file and nothing to stdout", "[cli][curve]") {
   const std::string dir = temp_dir("cli-o");
   const std::string file = dir + "/table.csv";
   const auto r = run_cli("curve '" + source_path("blades/bahaj2007.json") + "' --speed 1.73 --tsr 2:8:1 -o '" + file + "'");
@@ -99,7 +101,8 @@ TEST_CASE("loads gives one finite row per element with the documented columns", 
   const auto rows = parse_csv(r.out);
   REQUIRE(rows.size() == 1 + 32);
   CHECK(r.out.substr(0, r.out.find('\n')) ==
-        "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged");
+        "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged,"
+        "sigma,cp_min,cavitation_margin");
   for (std::size_t i = 1; i < rows.size(); ++i) {
     REQUIRE(all_finite(rows[i], 12));
     CHECK(rows[i][12] == "1");
@@ -123,5 +126,52 @@ TEST_CASE("curve and loads agree: integrating loads' forces gives curve's thrust
   double thrust = 0.0;
   for (std::size_t i = 0; i + 1 < r.size(); ++i) thrust += 0.5 * (n[i] + n[i + 1]) * (r[i + 1] - r[i]);
   thrust *= 2.0;
-  CHECK(std::stod(parse_csv(c.out)[1][8]) == Approx(thrust).epsilon(1e-12));
+  CHECK(std::stod(parse_csv(c.out)[1][9]) == Approx(thrust).epsilon(1e-12));
+}
+
+TEST_CASE("curve with yaw 0 - tilt 0 and uniform current gives the axial numbers byte for byte", "[cli][curve][off_axis]") {
+  const std::string base = "curve '" + source_path("blades/rm1.json") + "' --tsr 1:12:0.5 --pitch -2,0,3";
+  const auto plain = run_cli(base);
+  const auto explicit_axial = run_cli(base + " --yaw 0 --tilt 0 --shear uniform --azimuths 48 --skew none");
+  REQUIRE(plain.exit_code == 0);
+  CHECK(plain.out == explicit_axial.out);
+}
+
+TEST_CASE("curve grids over yaw and tilt with tilt the fastest index", "[cli][curve][off_axis]") {
+  const auto r = run_cli("curve '" + source_path("blades/rm1.json") + "' --tsr 6 --yaw 0,15 --tilt 0,5,10");
+  REQUIRE(r.exit_code == 0);
+  const auto rows = parse_csv(r.out);
+  REQUIRE(rows.size() == 1 + 6);
+  CHECK(rows[1][4] == "0");
+  CHECK(rows[1][20] == "0");
+  CHECK(rows[2][20] == "5");
+  CHECK(rows[4][4] == "15");
+  CHECK(rows[4][20] == "0");
+  for (std::size_t i = 1; i < rows.size(); ++i) CHECK(all_finite(rows[i], 17));  // margin present for RM1
+}
+
+TEST_CASE("cavitation margin is empty and explained when the polars lack cp_min", "[cli][curve][cavitation]") {
+  const auto quiet = run_cli("curve '" + source_path("blades/nrel5mw.json") + "' --speed 10 --tsr 7");
+  REQUIRE(quiet.exit_code == 0);
+  CHECK(parse_csv(quiet.out)[1][16].empty());
+  CHECK(parse_csv(quiet.out)[1][17].empty());
+  CHECK(quiet.err.empty());  // not asked for: no note
+  const auto asked = run_cli("curve '" + source_path("blades/nrel5mw.json") + "' --speed 10 --tsr 7 --hub-depth 90 --cavitation-sf 1.2");
+  REQUIRE(asked.exit_code == 0);
+  CHECK_THAT(asked.err, Catch::Contains("cavitation margin unavailable") && Catch::Contains("cp_min"));
+}
+
+TEST_CASE("loads reports sigma - cp_min and the margin at the blade position asked for", "[cli][loads][cavitation]") {
+  const auto up = run_cli("loads '" + source_path("blades/rm1.json") + "' --speed 2 --tsr 6 --azimuth 0");
+  const auto down = run_cli("loads '" + source_path("blades/rm1.json") + "' --speed 2 --tsr 6 --azimuth 180");
+  REQUIRE(up.exit_code == 0);
+  REQUIRE(down.exit_code == 0);
+  const auto u = parse_csv(up.out), d = parse_csv(down.out);
+  REQUIRE(u[0].size() == 16);
+  CHECK(u[0][13] == "sigma");
+  // Same loads in axial flow, but the tip is 2 r deeper when pointing down: σ grows by ρ g 2r / (½ρW²).
+  const std::size_t tip = u.size() - 1;
+  const double w = std::stod(u[tip][11]), r = std::stod(u[tip][0]);
+  CHECK(u[tip][9] == d[tip][9]);
+  CHECK(std::stod(d[tip][13]) - std::stod(u[tip][13]) == Approx(9.81 * 2.0 * r / (0.5 * w * w)).epsilon(1e-9));
 }

@@ -388,11 +388,15 @@ TEST_CASE("blade file: fluid properties", "[io][blade_file]") {
   }
 }
 
-TEST_CASE("blade file: a tilted rotor is rejected (not supported yet)", "[io][blade_file]") {
+TEST_CASE("blade file: shaft tilt is read in degrees and limited to within 90 degrees", "[io][blade_file]") {
   json j = nrel();
   j["rotor"]["tilt_deg"] = 5.0;
+  const fs::path p = fresh_dir("tilt-ok") / "blade.json";
+  write_text(p, j.dump(2));
+  CHECK(hydrobem::io::read_blade_file(p.string()).blade.tilt == Approx(5.0 * deg_to_rad).epsilon(1e-15));
+  j["rotor"]["tilt_deg"] = 95.0;
   const auto [path, o] = load_json("tilt", j);
-  CHECK_PROBLEM(path, o, "/rotor/tilt_deg", "use 0");
+  CHECK_PROBLEM(path, o, "/rotor/tilt_deg", "must lie within (-90, 90)");
   CHECK(o.problems.size() == 1);
 }
 

@@ -79,8 +79,6 @@ BladeFile read_blade_file(const std::string& path) {
     if (bf.site.hub_depth && *bf.site.hub_depth < 0.0) p.add("/rotor/hub_depth_m", "must be >= 0");
     if (bf.site.water_depth && bf.site.hub_depth && !(*bf.site.water_depth > *bf.site.hub_depth))
       p.add("/rotor/water_depth_m", "must be > hub_depth_m");
-    if (std::isfinite(b.tilt) && b.tilt != 0.0)
-      p.add("/rotor/tilt_deg", "a tilted rotor needs the off-axis solver, which this version does not have: use 0");
   }
 
   // Airfoils first, so that stations can refer to them by name.
