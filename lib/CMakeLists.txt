@@ -1,5 +1,5 @@
 # One target per layer, dependencies pointing one way (style.md):
-# core ← polar, geometry ← inflow ← bem ← io ← apps.
+# core ← polar, geometry ← inflow ← bem ← control ← io ← apps.
 function(hydrobem_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(hydrobem_${name} STATIC ${L_SOURCES})
@@ -12,10 +12,11 @@ hydrobem_layer(core SOURCES hydrobem/core/error.cpp)
 hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
-hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp DEPS hydrobem::geometry)
+hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp DEPS hydrobem::geometry)
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp DEPS hydrobem::inflow)
+hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
-               hydrobem/io/profile_file.cpp
-               DEPS hydrobem::bem nlohmann_json::nlohmann_json)
+               hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
+               DEPS hydrobem::control nlohmann_json::nlohmann_json)

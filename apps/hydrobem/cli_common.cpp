@@ -18,6 +18,13 @@ double number(std::string_view t, const std::string& option, const std::string& 
   if (!v) bad(option, "'" + std::string(t) + "' is not a finite number (in '" + text + "')");
   return *v;
 }
+// Digits after the decimal point of a plain decimal ("0.25" → 2, "3" → 0); −1 with an exponent.
+int decimals(std::string_view t) {
+  if (t.find_first_of("eE") != std::string_view::npos) return -1;
+  const auto dot = t.find('.');
+  return dot == std::string_view::npos ? 0 : static_cast<int>(t.size() - dot - 1);
+}
+
 }  // namespace
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
@@ -31,8 +38,14 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
     if (b < a) bad(option, "the stop of '" + text + "' must be >= its start");
     const double n = std::floor((b - a) / h + 1e-9) + 1.0;
     if (n > max_values) bad(option, "'" + text + "' has more than 10^7 values");
+    // Values are rounded to the decimals the user wrote, so 0:1:0.1 gives 0.3, not 0.30000000000000004.
+    const int d = std::max(decimals(parts[0]), decimals(parts[2]));
+    const double scale = std::pow(10.0, d);
     std::vector<double> v(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = a + static_cast<double>(i) * h;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double x = a + static_cast<double>(i) * h;
+      v[i] = d >= 0 && std::fabs(x) * scale < 1e15 ? std::round(x * scale) / scale : x;
+    }
     return v;
   }
   std::vector<double> v;

@@ -81,5 +81,6 @@ struct Command {
 Command add_curve(CLI::App& root);
 Command add_loads(CLI::App& root);
 Command add_import(CLI::App& root);
+Command add_power_curve(CLI::App& root);
 
 }  // namespace hydrobem::cli

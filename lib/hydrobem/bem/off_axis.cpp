@@ -78,12 +78,13 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
   for (std::size_t i = 0; i < el.size(); ++i) {
     const auto& e = rotor.elements[i];
     if (!e.polar.has_cp_min()) return std::nan("");
+    if (!(el[i].inflow_speed > 0.0)) continue;  // no flow over the element: nothing can cavitate
     const double depth = *env.site.hub_depth - element_frame(e.r, psi, rotor.precone, axes).height;
     const double cp_min = e.polar.lookup(el[i].alpha, el[i].re).cp_min;
     if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min
     m = std::min(m, cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor));
   }
-  return m;
+  return std::isinf(m) ? std::nan("") : m;
 }
 
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,

@@ -31,7 +31,8 @@ LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFram
                             const OperatingPoint& op, const FlowAxes& axes);
 
 // Smallest cavitation margin σ + SF·cp_min over the elements of blade position ψ, at each element's
-// depth there (model.md §5); NaN when the site has no hub depth or a polar has no cp_min at that α.
+// depth there (model.md §5); NaN when the site has no hub depth, a polar has no cp_min at that α, or no
+// element sees any flow.
 double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
                              const std::vector<ElementState>& elements, double psi, double safety_factor);
 

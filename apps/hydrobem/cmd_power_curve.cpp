@@ -1,0 +1,205 @@
+// hydrobem power-curve: the control law's operating point at each current speed, and the annual energy
+// over a resource (model.md §4).
+#include <cmath>
+#include <exception>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+
+#include "cli_common.hpp"
+#include "hydrobem/control/power_curve.hpp"
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/inflow/resource.hpp"
+#include "hydrobem/io/output.hpp"
+#include "hydrobem/io/resource_file.hpp"
+#include "hydrobem/io/text.hpp"
+
+namespace hydrobem::cli {
+
+namespace {
+
+struct PowerCurveArgs {
+  std::string blade, output = "-", speeds, control = "variable-speed-pitch", tsr_design = "auto";
+  double rated_power = 0.0, efficiency = 1.0, cut_in = 0.0, cut_out = 1e3;
+  std::optional<std::string> rpm_range, pitch_range, resource, summary;
+  std::optional<double> rpm;
+  ModelFlags model;
+  InflowFlags inflow;
+  int threads = 0;
+};
+
+[[noreturn]] void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
+
+// "MIN:MAX" with MIN ≤ MAX.
+std::pair<double, double> range(const std::string& text, const std::string& option) {
+  const auto parts = io::tokens(text, ":");
+  const auto lo = parts.size() == 2 ? io::parse_number(parts[0]) : std::nullopt;
+  const auto hi = parts.size() == 2 ? io::parse_number(parts[1]) : std::nullopt;
+  if (!lo || !hi || *hi < *lo) bad(option, "expected MIN:MAX with MIN <= MAX (got '" + text + "')");
+  return {*lo, *hi};
+}
+
+Resource parse_resource(const std::string& text) {
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  if (colon != std::string::npos && (kind == "weibull" || kind == "rayleigh")) {
+    std::vector<double> v;
+    for (const auto t : io::tokens(text.substr(colon + 1), ",")) {
+      const auto x = io::parse_number(t);
+      if (!x || !(*x > 0.0)) bad("--resource", "parameters must be numbers > 0 (got '" + text + "')");
+      v.push_back(*x);
+    }
+    if (kind == "weibull" && v.size() == 2) return Resource::weibull(v[0], v[1]);
+    if (kind == "rayleigh" && v.size() == 1) return Resource::rayleigh(v[0]);
+    bad("--resource", "expected weibull:K,C or rayleigh:MEAN (got '" + text + "')");
+  }
+  return io::read_resource_histogram(text);
+}
+
+int run(const PowerCurveArgs& a) {
+  const auto speeds = parse_list(a.speeds, "--speeds");
+  for (double u : speeds) require_range(u, "--speeds", 0.0, 1e3);
+  require_range(a.rated_power, "--rated-power", 1e-9, 1e12);
+  require_range(a.efficiency, "--efficiency", 1e-3, 1.0);
+  require_range(a.cut_in, "--cut-in", 0.0, 1e3);
+  require_range(a.cut_out, "--cut-out", a.cut_in, 1e3);
+  ControlSettings s;
+  s.law = a.control == "variable-speed-stall" ? ControlLaw::variable_speed_stall
+          : a.control == "fixed-speed"        ? ControlLaw::fixed_speed
+                                              : ControlLaw::variable_speed_pitch;
+  s.rated_power = a.rated_power;
+  s.efficiency = a.efficiency;
+  s.cut_in = a.cut_in;
+  s.cut_out = a.cut_out;
+  const double rpm = 2.0 * pi / 60.0;
+  if (a.rpm_range) {
+    const auto [lo, hi] = range(*a.rpm_range, "--rpm-range");
+    require_range(lo, "--rpm-range", 0.0, 1e5);
+    s.omega_min = lo * rpm;
+    s.omega_max = hi * rpm;
+  }
+  if (s.law == ControlLaw::fixed_speed) {
+    if (!a.rpm) bad("--rpm", "fixed-speed control needs --rpm");
+    require_range(*a.rpm, "--rpm", 1e-6, 1e5);
+    s.omega_fixed = *a.rpm * rpm;
+  } else if (a.rpm) {
+    bad("--rpm", "applies to --control fixed-speed only (use --rpm-range for variable speed)");
+  }
+  const auto [p_lo, p_hi] = range(a.pitch_range.value_or(s.law == ControlLaw::variable_speed_pitch ? "0:45" : "0:0"), "--pitch-range");
+  require_range(p_lo, "--pitch-range", -90.0, 90.0);
+  require_range(p_hi, "--pitch-range", -90.0, 90.0);
+  s.pitch_fine = p_lo * deg;
+  s.pitch_max = p_hi * deg;
+  std::optional<Resource> resource;
+  if (a.resource) resource = parse_resource(*a.resource);
+  set_threads(a.threads);
+  BemOptions options = a.model.options();
+  a.inflow.apply(options);
+  const LoadedRotor lr = load_rotor(a.blade);
+  const Environment env = a.inflow.environment(lr.file);
+  const Rotor& rotor = lr.rotor;
+
+  const double u_ref = std::max(1.0, speeds.back());
+  if (a.tsr_design == "auto") s.tsr_design = optimal_tsr(rotor, env, u_ref, s.pitch_fine, options);
+  else if (const auto x = io::parse_number(a.tsr_design); x && *x > 0.0 && *x < 100.0) s.tsr_design = *x;
+  else bad("--tsr-design", "expected a number in (0, 100) or auto (got '" + a.tsr_design + "')");
+  const double omega_rated = s.law == ControlLaw::variable_speed_pitch ? rated_omega(rotor, env, s, options, speeds.back()) : 0.0;
+
+  std::vector<PowerPoint> points(speeds.size());
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t i = 0; i < speeds.size(); ++i) {
+    try {
+      points[i] = operate(rotor, env, speeds[i], s, omega_rated, options);
+    } catch (...) {
+#pragma omp critical
+      failure = std::current_exception();
+    }
+  }
+  if (failure) std::rethrow_exception(failure);
+
+  std::string text = "speed_mps,rpm,tsr,pitch_deg,power_W,thrust_N,torque_Nm,cp,ct,min_cavitation_margin,region,limits_held,shaft_power_W,converged\n";
+  std::vector<double> power;
+  int not_held = 0, unconverged = 0;
+  for (const auto& p : points) {
+    const double fields[] = {p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
+                             p.rotor.cp, p.rotor.ct};
+    for (double f : fields) {
+      if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite power-curve value at " + std::to_string(p.speed) + " m/s");
+      io::append_number(text, f);
+      text += ',';
+    }
+    append_cell(text, p.rotor.min_cavitation_margin);
+    text += ',' + std::to_string(static_cast<int>(p.region)) + (p.limits_held ? ",1," : ",0,");
+    io::append_number(text, p.rotor.power);
+    text += p.rotor.converged() ? ",1\n" : ",0\n";
+    power.push_back(p.power);
+    not_held += p.limits_held ? 0 : 1;
+    unconverged += p.rotor.converged() ? 0 : 1;
+  }
+  std::optional<EnergySummary> energy;
+  if (resource) energy = annual_energy(speeds, power, *resource, s.rated_power, s.cut_in, s.cut_out);
+  std::optional<io::OutputFile> summary;
+  std::string summary_text;
+  if (energy) {
+    nlohmann::ordered_json j = {{"annual_energy_MWh", energy->annual_energy_Wh / 1e6},
+                                {"mean_power_W", energy->mean_power_W},
+                                {"capacity_factor", energy->capacity_factor},
+                                {"hours_at_rated", energy->hours_at_rated},
+                                {"rated_power_W", s.rated_power},
+                                {"tsr_design", s.tsr_design},
+                                {"rated_rpm", omega_rated / rpm},
+                                {"resource", *a.resource},
+                                {"probability_outside_speeds", energy->probability_outside}};
+    summary_text = j.dump(2) + "\n";
+    if (a.summary) summary.emplace(*a.summary);
+  }
+  io::OutputFile out(a.output);
+  out.write(text);
+  if (summary) summary->write(summary_text);
+  out.commit();
+  if (summary) summary->commit();
+  if (energy && !a.summary)
+    std::fprintf(stderr,
+                 "hydrobem power-curve: annual energy %.6g MWh, mean power %.6g W, capacity factor %.4f, %.1f h/yr at rated\n",
+                 energy->annual_energy_Wh / 1e6, energy->mean_power_W, energy->capacity_factor, energy->hours_at_rated);
+  if (energy && energy->probability_outside > 1e-3)
+    std::fprintf(stderr, "hydrobem power-curve: %.2f %% of the resource lies outside --speeds and counts as zero power\n",
+                 100.0 * energy->probability_outside);
+  if (not_held > 0)
+    std::fprintf(stderr, "hydrobem power-curve: rated power cannot be held within the limits at %d speeds (limits_held = 0)\n", not_held);
+  if (unconverged > 0) std::fprintf(stderr, "hydrobem power-curve: %d speeds have unconverged elements\n", unconverged);
+  return 0;
+}
+
+}  // namespace
+
+Command add_power_curve(CLI::App& root) {
+  auto args = std::make_shared<PowerCurveArgs>();
+  CLI::App* app = root.add_subcommand("power-curve", "Power curve under a control law, and annual energy over a resource");
+  app->add_option("blade", args->blade, "Blade file (JSON)")->required();
+  app->add_option("--speeds", args->speeds, "Current speed LIST (m/s)")->required();
+  app->add_option("--rated-power", args->rated_power, "Rated electrical power (W)")->required();
+  app->add_option("--control", args->control, "Control law")
+      ->check(CLI::IsMember({"variable-speed-pitch", "variable-speed-stall", "fixed-speed"}))
+      ->default_str("variable-speed-pitch");
+  app->add_option("--rpm-range", args->rpm_range, "Rotor speed limits MIN:MAX (rpm); MAX is the rated speed");
+  app->add_option("--rpm", args->rpm, "Rotor speed of fixed-speed control (rpm)");
+  app->add_option("--tsr-design", args->tsr_design, "Tip-speed ratio tracked below rated, or auto (maximum Cp)")->default_str("auto");
+  app->add_option("--pitch-range", args->pitch_range,
+                  "Pitch MIN:MAX (deg): MIN below rated, MAX the feathering limit (default 0:45 for variable-speed-pitch, else 0:0)");
+  app->add_option("--efficiency", args->efficiency, "Electrical efficiency (power_W = efficiency x shaft power)")->default_str("1");
+  app->add_option("--cut-in", args->cut_in, "Cut-in speed (m/s)")->default_str("0");
+  app->add_option("--cut-out", args->cut_out, "Cut-out speed (m/s)")->default_str("1000");
+  app->add_option("--resource", args->resource, "weibull:K,C | rayleigh:MEAN | FILE.csv (speed_mps,probability or speed_mps,hours)");
+  app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
+  args->model.add_to(*app);
+  args->inflow.add_to(*app);
+  app->add_option("--threads", args->threads, "Worker threads (0: all cores)")->default_str("0");
+  app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
+  app->footer("region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).");
+  return {app, [args] { return run(*args); }};
+}
+
+}  // namespace hydrobem::cli

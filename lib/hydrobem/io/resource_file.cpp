@@ -1,0 +1,43 @@
+#include "hydrobem/io/resource_file.hpp"
+
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/io/text.hpp"
+
+namespace hydrobem::io {
+
+Resource read_resource_histogram(const std::string& path) {
+  const auto lines = split_lines(read_text_file(path));
+  std::size_t head = 0;
+  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected the header speed_mps,probability");
+  const auto h = fields(lines[head]);
+  if (h.size() != 2 || lower(h[0]) != "speed_mps" || (lower(h[1]) != "probability" && lower(h[1]) != "hours"))
+    throw InputError(path, "line " + std::to_string(head + 1), "the header must be speed_mps,probability or speed_mps,hours");
+  Problems p;
+  Resource r;
+  r.kind = Resource::Kind::histogram;
+  double total = 0.0;
+  for (std::size_t li = head + 1; li < lines.size(); ++li) {
+    if (tokens(lines[li]).empty()) continue;
+    const auto f = fields(lines[li]);
+    const std::string where = "line " + std::to_string(li + 1);
+    const auto u = f.size() == 2 ? parse_number(f[0]) : std::nullopt;
+    const auto w = f.size() == 2 ? parse_number(f[1]) : std::nullopt;
+    if (!u || !w) {
+      p.add(where, "expected two finite numbers");
+      continue;
+    }
+    if (*u < 0.0) p.add(where, "speed_mps must be >= 0");
+    if (*w < 0.0) p.add(where, lower(h[1]) + " must be >= 0");
+    r.speed.push_back(*u);
+    r.probability.push_back(*w);
+    total += *w;
+  }
+  if (r.speed.empty() && p.empty()) p.add("line " + std::to_string(head + 2), "no rows");
+  else if (p.empty() && !(total > 0.0)) p.add("line " + std::to_string(head + 2), "the " + lower(h[1]) + " must not all be 0");
+  p.throw_if_any(path);
+  for (double& w : r.probability) w /= total;
+  return r;
+}
+
+}  // namespace hydrobem::io
