@@ -1,6 +1,7 @@
 // Steady-solver benchmark (not a test): microseconds per axial operating point, single-threaded, for
-// the NREL 5-MW stations (17 elements) and a 100-element version; then the wall time of a 10^5-point
-// `hydrobem curve` run with 1 and 2 threads.
+// the NREL 5-MW stations (17 elements) and a 100-element version; then wall times of `hydrobem curve`
+// runs: 10^5 axial points on 1 and 2 threads, 10^6 axial points and 10^5 yawed points (16 azimuths)
+// on 2 threads. Run it on an otherwise idle machine.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -58,19 +59,23 @@ int main(int argc, char** argv) {
     std::printf("  (%s not found: curve timing skipped)\n", cli.c_str());
     return 0;
   }
-  // 10^5 points: 1000 TSR values × 100 pitch values, written to /dev/null.
-  double wall[3] = {};
-  for (int threads : {1, 2}) {
-    const std::string cmd = cli.string() + " curve " + blade + " --speed 10 --tsr 0.01:10:0.01 --pitch -4.95:5:0.1 --threads " +
+  // Grids of 1000 TSR values × 100 (or 1000) pitch or yaw values, written to /dev/null.
+  const auto timed = [&](const std::string& label, const std::string& grid, int threads) {
+    const std::string cmd = cli.string() + " curve " + blade + " --speed 10 --tsr 0.01:10:0.01 " + grid + " --threads " +
                             std::to_string(threads) + " -o /dev/null";
     const auto t0 = Clock::now();
     if (std::system(cmd.c_str()) != 0) {
       std::printf("  curve run failed: %s\n", cmd.c_str());
-      return 1;
+      std::exit(1);
     }
-    wall[threads] = seconds_since(t0);
-    std::printf("  curve, 10^5 points, %d thread%s: %6.3f s wall\n", threads, threads > 1 ? "s" : " ", wall[threads]);
-  }
-  std::printf("  speed-up on 2 threads: %.2fx\n", wall[1] / wall[2]);
+    const double s = seconds_since(t0);
+    std::printf("  curve, %s, %d thread%s: %7.3f s wall\n", label.c_str(), threads, threads > 1 ? "s" : " ", s);
+    return s;
+  };
+  const double one = timed("10^5 axial points", "--pitch -4.95:5:0.1", 1);
+  const double two = timed("10^5 axial points", "--pitch -4.95:5:0.1", 2);
+  std::printf("  speed-up on 2 threads: %.2fx\n", one / two);
+  timed("10^6 axial points", "--pitch -4.995:5:0.01", 2);
+  timed("10^5 yawed points (16 azimuths)", "--yaw 0.3:30:0.3", 2);
   return 0;
 }

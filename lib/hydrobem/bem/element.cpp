@@ -137,7 +137,7 @@ Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, 
 ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
                            double phi_guess) {
   const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
-  if (v.vx < 0.0 || v.vy < 0.0)
+  if (v.vx < 0.0)  // flow from behind the rotor: not handled by this solver
     return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::reverse_flow);
   if (v.vx == 0.0 && v.vy == 0.0) return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::no_flow);
   if (unloaded(s, o)) {
@@ -158,26 +158,51 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
 
   const Residual residual(s, v, re, o);
   const auto R = [&](double phi) { return residual(phi).residual; };
+  const auto solved = [&](double lo, double hi, double flo, double fhi) {
+    const RootResult root = brent(R, lo, hi, flo, fhi, o.phi_tolerance);
+    return state_from(s, v, residual(root.x), re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+  };
+  const auto brackets_root = [](double fa, double fb) { return (fa > 0.0) != (fb > 0.0) || fa == 0.0 || fb == 0.0; };
   constexpr double eps = 1e-6;
-  // A narrow bracket around a guess inside the momentum region saves half the evaluations; any root
-  // there is one Ning's first bracket admits. Without a sign change, Ning's brackets decide.
-  if (phi_guess > eps && phi_guess < 0.5 * pi) {
-    const double d = 0.02 * phi_guess + 1e-4;
-    const double lo = std::max(eps, phi_guess - d), hi = std::min(0.5 * pi, phi_guess + d);
-    const double fa = R(lo), fb = R(hi);
-    if ((fa > 0.0) != (fb > 0.0) || fa == 0.0 || fb == 0.0) {
-      const RootResult root = brent(R, lo, hi, fa, fb, o.phi_tolerance);
-      return state_from(s, v, residual(root.x), re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+
+  // A narrow bracket around a guess inside the momentum region saves most evaluations; any root found
+  // there is one Ning's first bracket admits. R rises through its root there (R(0⁺) < 0 < R(π/2)), so
+  // a bracket lying on one side of the root is moved toward it, reusing the evaluated end.
+  if (v.vy > 0.0 && phi_guess > eps && phi_guess < 0.5 * pi) {
+    double d = 0.02 * phi_guess + 1e-4;
+    double lo = std::max(eps, phi_guess - d), hi = std::min(0.5 * pi, phi_guess + d);
+    double flo = R(lo), fhi = R(hi);
+    for (int step = 0; step < 3 && !brackets_root(flo, fhi); ++step) {
+      d *= 4.0;
+      if (flo > 0.0) {  // the root lies below
+        if (lo == eps) break;
+        hi = lo, fhi = flo, lo = std::max(eps, lo - d), flo = R(lo);
+      } else {  // the root lies above
+        if (hi == 0.5 * pi) break;
+        lo = hi, flo = fhi, hi = std::min(0.5 * pi, hi + d), fhi = R(hi);
+      }
     }
+    if (brackets_root(flo, fhi)) return solved(lo, hi, flo, fhi);
   }
-  // Ning's brackets, in order (model.md §3).
-  const double brackets[3][2] = {{eps, 0.5 * pi}, {-0.25 * pi, -eps}, {0.5 * pi, pi - eps}};
-  for (const auto& br : brackets) {
-    const double fa = R(br[0]), fb = R(br[1]);
-    if ((fa > 0.0) == (fb > 0.0) && fa != 0.0 && fb != 0.0) continue;
-    const RootResult root = brent(R, br[0], br[1], fa, fb, o.phi_tolerance);
-    const Induction in = residual(root.x);
-    return state_from(s, v, in, re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+
+  // Ning's brackets (model.md §3). With the in-plane flow faster than the blade (vy < 0, possible in
+  // yawed flow at low speed) the geometric inflow angle lies in (π/2, π), which is searched first.
+  const double q1[2] = {eps, 0.5 * pi}, q2[2] = {-0.25 * pi, -eps}, q3[2] = {0.5 * pi, pi - eps}, q4[2] = {-pi + eps, -0.5 * pi};
+  const double(*order[3])[2] = {&q1, &q2, &q3};
+  if (v.vy < 0.0) order[0] = &q3, order[1] = &q4, order[2] = &q1;
+  for (const auto* br : order) {
+    const double fa = R((*br)[0]), fb = R((*br)[1]);
+    if (brackets_root(fa, fb)) return solved((*br)[0], (*br)[1], fa, fb);
+  }
+  // No sign change between the ends: an even number of roots may hide inside. Scan before giving up.
+  constexpr int n_scan = 24;
+  for (const auto* br : order) {
+    double xa = (*br)[0], fa = R(xa);
+    for (int i = 1; i <= n_scan; ++i) {
+      const double xb = (*br)[0] + ((*br)[1] - (*br)[0]) * i / n_scan, fb = R(xb);
+      if (brackets_root(fa, fb)) return solved(xa, xb, fa, fb);
+      xa = xb, fa = fb;
+    }
   }
   return state_from(s, v, geometric(s, v, re, loss_factor(s, 1.0, o)), re, fluid, ElementStatus::no_bracket);
 }

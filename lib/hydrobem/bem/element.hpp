@@ -43,7 +43,7 @@ enum class ElementStatus {
   no_flow,       // vx = vy = 0: no load, closed form
   unloaded,      // F = 0 (element at the tip or hub with that loss on): no load by definition
   no_bracket,    // no sign change in any of Ning's brackets: not converged
-  reverse_flow,  // vx < 0 or vy < 0: not handled by this solver, not converged
+  reverse_flow,  // vx < 0 (flow from behind the rotor): not handled by this solver, not converged
 };
 
 struct ElementState {
