@@ -1,5 +1,6 @@
 # One target per layer, dependencies pointing one way (style.md):
 # core ← polar, geometry ← inflow ← bem ← control ← io ← apps.
+find_package(Threads REQUIRED)  # io runs XFoil processes from a pool of std::threads
 function(hydrobem_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(hydrobem_${name} STATIC ${L_SOURCES})
@@ -19,4 +20,5 @@ hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydro
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
-               DEPS hydrobem::control nlohmann_json::nlohmann_json)
+               hydrobem/io/xfoil.cpp hydrobem/io/polar_write.cpp
+               DEPS hydrobem::control nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

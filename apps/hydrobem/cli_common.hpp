@@ -82,5 +82,6 @@ Command add_curve(CLI::App& root);
 Command add_loads(CLI::App& root);
 Command add_import(CLI::App& root);
 Command add_power_curve(CLI::App& root);
+Command add_polar(CLI::App& root);
 
 }  // namespace hydrobem::cli

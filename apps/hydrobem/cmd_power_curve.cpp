@@ -1,10 +1,8 @@
 // hydrobem power-curve: the control law's operating point at each current speed, and the annual energy
 // over a resource (model.md §4).
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <omp.h>
 
 #include "cli_common.hpp"
 #include "hydrobem/control/power_curve.hpp"
@@ -26,7 +24,6 @@ struct PowerCurveArgs {
   std::optional<double> rpm;
   ModelFlags model;
   InflowFlags inflow;
-  int threads = 0;
 };
 
 [[noreturn]] void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
@@ -93,34 +90,19 @@ int run(const PowerCurveArgs& a) {
   s.pitch_max = p_hi * deg;
   std::optional<Resource> resource;
   if (a.resource) resource = parse_resource(*a.resource);
-  set_threads(a.threads);
   BemOptions options = a.model.options();
   a.inflow.apply(options);
   const LoadedRotor lr = load_rotor(a.blade);
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
 
-  const double u_ref = std::max(1.0, speeds.back());
-  if (a.tsr_design == "auto") s.tsr_design = optimal_tsr(rotor, env, u_ref, s.pitch_fine, options);
+  if (a.tsr_design == "auto") s.tsr_design = 0.0;
   else if (const auto x = io::parse_number(a.tsr_design); x && *x > 0.0 && *x < 100.0) s.tsr_design = *x;
   else bad("--tsr-design", "expected a number in (0, 100) or auto (got '" + a.tsr_design + "')");
-  const double omega_rated = s.law == ControlLaw::variable_speed_pitch ? rated_omega(rotor, env, s, options, speeds.back()) : 0.0;
-
-  std::vector<PowerPoint> points(speeds.size());
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t i = 0; i < speeds.size(); ++i) {
-    try {
-      points[i] = operate(rotor, env, speeds[i], s, omega_rated, options);
-    } catch (...) {
-#pragma omp critical
-      failure = std::current_exception();
-    }
-  }
-  if (failure) std::rethrow_exception(failure);
+  const PowerCurve pc = power_curve(rotor, env, speeds, s, options);
+  const auto& points = pc.points;
 
   std::string text = "speed_mps,rpm,tsr,pitch_deg,power_W,thrust_N,torque_Nm,cp,ct,min_cavitation_margin,region,limits_held,shaft_power_W,converged\n";
-  std::vector<double> power;
   int not_held = 0, unconverged = 0;
   for (const auto& p : points) {
     const double fields[] = {p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
@@ -134,12 +116,11 @@ int run(const PowerCurveArgs& a) {
     text += ',' + std::to_string(static_cast<int>(p.region)) + (p.limits_held ? ",1," : ",0,");
     io::append_number(text, p.rotor.power);
     text += p.rotor.converged() ? ",1\n" : ",0\n";
-    power.push_back(p.power);
     not_held += p.limits_held ? 0 : 1;
     unconverged += p.rotor.converged() ? 0 : 1;
   }
   std::optional<EnergySummary> energy;
-  if (resource) energy = annual_energy(speeds, power, *resource, s.rated_power, s.cut_in, s.cut_out);
+  if (resource) energy = annual_energy(pc.samples(), *resource, s.rated_power);
   std::optional<io::OutputFile> summary;
   std::string summary_text;
   if (energy) {
@@ -148,10 +129,10 @@ int run(const PowerCurveArgs& a) {
                                 {"capacity_factor", energy->capacity_factor},
                                 {"hours_at_rated", energy->hours_at_rated},
                                 {"rated_power_W", s.rated_power},
-                                {"tsr_design", s.tsr_design},
-                                {"rated_rpm", omega_rated / rpm},
+                                {"tsr_design", pc.settings.tsr_design},
                                 {"resource", *a.resource},
                                 {"probability_outside_speeds", energy->probability_outside}};
+    if (s.law == ControlLaw::variable_speed_pitch) j["rated_rpm"] = pc.omega_rated / rpm;
     summary_text = j.dump(2) + "\n";
     if (a.summary) summary.emplace(*a.summary);
   }
@@ -196,7 +177,6 @@ Command add_power_curve(CLI::App& root) {
   app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
-  app->add_option("--threads", args->threads, "Worker threads (0: all cores)")->default_str("0");
   app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
   app->footer("region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).");
   return {app, [args] { return run(*args); }};

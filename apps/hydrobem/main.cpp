@@ -10,7 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"hydrobem: Blade Element Momentum performance of marine hydrokinetic turbine rotors"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydrobem 0.1.0");
-  const cli::Command commands[] = {cli::add_curve(app), cli::add_loads(app), cli::add_power_curve(app), cli::add_import(app)};
+  const cli::Command commands[] = {cli::add_curve(app), cli::add_loads(app), cli::add_power_curve(app), cli::add_import(app),
+                                    cli::add_polar(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -185,11 +185,26 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
     if (brackets_root(flo, fhi)) return solved(lo, hi, flo, fhi);
   }
 
-  // Ning's brackets (model.md §3). With the in-plane flow faster than the blade (vy < 0, possible in
-  // yawed flow at low speed) the geometric inflow angle lies in (π/2, π), which is searched first.
+  // In-plane flow faster than the blade (vy < 0, yawed flow at low speed): the geometric inflow angle
+  // lies in (π/2, π), but the wake-rotation term can put the root just below π/2 (a' < −1), and near
+  // π/2 neither quadrant's ends need differ in sign. The physical root is the crossing nearest π/2
+  // (it tends to the closed form φ = π/2 as vy → 0), found by a scan outward from π/2, finest there.
   const double q1[2] = {eps, 0.5 * pi}, q2[2] = {-0.25 * pi, -eps}, q3[2] = {0.5 * pi, pi - eps}, q4[2] = {-pi + eps, -0.5 * pi};
+  if (v.vy < 0.0) {
+    constexpr int n = 48;
+    double up = 0.5 * pi, f_up = R(up), down = up, f_down = f_up;
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n, d = (0.5 * pi - eps) * t * t;
+      const double x_up = 0.5 * pi + d, fx_up = R(x_up);
+      if (brackets_root(f_up, fx_up)) return solved(up, x_up, f_up, fx_up);
+      const double x_down = 0.5 * pi - d, fx_down = R(x_down);
+      if (brackets_root(fx_down, f_down)) return solved(x_down, down, fx_down, f_down);
+      up = x_up, f_up = fx_up, down = x_down, f_down = fx_down;
+    }
+  }
+  // Ning's brackets (model.md §3).
   const double(*order[3])[2] = {&q1, &q2, &q3};
-  if (v.vy < 0.0) order[0] = &q3, order[1] = &q4, order[2] = &q1;
+  if (v.vy < 0.0) order[0] = &q4, order[1] = &q2, order[2] = &q3;  // q1 and q3 were scanned above
   for (const auto* br : order) {
     const double fa = R((*br)[0]), fb = R((*br)[1]);
     if (brackets_root(fa, fb)) return solved((*br)[0], (*br)[1], fa, fb);

@@ -79,6 +79,8 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
     const auto& e = rotor.elements[i];
     if (!e.polar.has_cp_min()) return std::nan("");
     if (!(el[i].inflow_speed > 0.0)) continue;  // no flow over the element: nothing can cavitate
+    // F = 0 at the tip (or hub) node: no load, and its α (induction-free) says nothing of cp_min there.
+    if (el[i].status == ElementStatus::unloaded) continue;
     const double depth = *env.site.hub_depth - element_frame(e.r, psi, rotor.precone, axes).height;
     const double cp_min = e.polar.lookup(el[i].alpha, el[i].re).cp_min;
     if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min

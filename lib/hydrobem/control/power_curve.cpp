@@ -106,4 +106,34 @@ PowerPoint operate(const Rotor& rotor, const Environment& env, double u, const C
   return p;
 }
 
+PowerCurveSamples PowerCurve::samples() const {
+  PowerCurveSamples c;
+  c.cut_in = settings.cut_in;
+  c.cut_out = settings.cut_out;
+  for (const auto& p : points) {
+    c.speed.push_back(p.speed);
+    c.power.push_back(p.power);
+    c.parked.push_back(p.region == Region::below_cut_in || p.region == Region::above_cut_out);
+  }
+  return c;
+}
+
+PowerCurve power_curve(const Rotor& rotor, const Environment& env, const std::vector<double>& speeds,
+                       ControlSettings s, const BemOptions& o) {
+  PowerCurve pc;
+  if (!(s.tsr_design > 0.0)) {
+    double u_ref = 0.0;
+    for (double u : speeds)
+      if (u >= s.cut_in && u <= s.cut_out) u_ref = std::max(u_ref, u);
+    if (!(u_ref > 0.0)) u_ref = speeds.empty() ? 1.0 : std::max(1.0, speeds.back());
+    s.tsr_design = optimal_tsr(rotor, env, u_ref, s.pitch_fine, o);
+  }
+  const double u_max = speeds.empty() ? 0.0 : std::min(speeds.back(), s.cut_out);
+  if (s.law == ControlLaw::variable_speed_pitch && u_max > 0.0) pc.omega_rated = rated_omega(rotor, env, s, o, u_max);
+  pc.settings = s;
+  pc.points.reserve(speeds.size());
+  for (double u : speeds) pc.points.push_back(operate(rotor, env, u, s, pc.omega_rated, o));
+  return pc;
+}
+
 }  // namespace hydrobem

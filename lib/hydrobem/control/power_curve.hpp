@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "hydrobem/bem/solve.hpp"
+#include "hydrobem/inflow/resource.hpp"
 
 namespace hydrobem {
 
@@ -48,5 +49,17 @@ double rated_omega(const Rotor& rotor, const Environment& env, const ControlSett
 // The operating point at one current speed (`omega_rated` from rated_omega for variable_speed_pitch).
 PowerPoint operate(const Rotor& rotor, const Environment& env, double speed, const ControlSettings& s,
                    double omega_rated, const BemOptions& options);
+
+struct PowerCurve {
+  ControlSettings settings;    // with tsr_design resolved
+  double omega_rated = 0.0;    // rad/s held above rated (variable_speed_pitch), else 0
+  std::vector<PowerPoint> points;
+  PowerCurveSamples samples() const;  // for annual_energy
+};
+
+// The whole curve over increasing speeds. tsr_design ≤ 0 means auto: optimal_tsr at the fastest
+// operating speed listed (Cp(λ) depends on U only through Re).
+PowerCurve power_curve(const Rotor& rotor, const Environment& env, const std::vector<double>& speeds,
+                       ControlSettings settings, const BemOptions& options);
 
 }  // namespace hydrobem

@@ -29,11 +29,20 @@ struct EnergySummary {
   double probability_outside = 0.0;    // probability beyond the curve's speeds and outside [zero_below, zero_above]
 };
 
-// Power between the curve's speeds is linear; outside them it is zero. Continuous resources are
-// integrated with composite Simpson on each interval; a histogram sums P(U_i)·p_i. Speeds below
-// zero_below or above zero_above (cut-in, cut-out) are known to give no power and are not "outside".
-EnergySummary annual_energy(const std::vector<double>& speed, const std::vector<double>& power, const Resource& resource,
-                            double rated_power, double zero_below = 0.0,
-                            double zero_above = std::numeric_limits<double>::infinity());
+// A power curve as the energy integral sees it: power linear between the speeds, zero outside them,
+// and a step at cut-in / cut-out where a parked speed neighbours an operating one (the operating
+// side's power holds up to the cut speed).
+struct PowerCurveSamples {
+  std::vector<double> speed, power;  // increasing speeds (m/s), electrical power (W)
+  std::vector<char> parked;          // 1 where the rotor is parked (below cut-in, above cut-out)
+  double cut_in = 0.0, cut_out = std::numeric_limits<double>::infinity();
+};
+
+// Power at U on the curve described above.
+double curve_power(const PowerCurveSamples& curve, double u);
+
+// Continuous resources: composite Simpson on each piece between speeds and cut speeds; a histogram
+// sums P(U_i)·p_i. Probability below cut-in or above cut-out counts as covered (no power there).
+EnergySummary annual_energy(const PowerCurveSamples& curve, const Resource& resource, double rated_power);
 
 }  // namespace hydrobem

@@ -8,11 +8,23 @@
 namespace hydrobem::io {
 
 OutputFile::OutputFile(const std::string& path) : path_(path) {
+  std::error_code link_ec;
+  if (std::filesystem::is_symlink(path, link_ec)) path_ = std::filesystem::weakly_canonical(path).string();  // replace the target
   if (path.empty() || path == "-") {
     f_ = stdout;
     return;
   }
-  tmp_ = path + ".tmp." + std::to_string(::getpid());
+  std::error_code ec;
+  const auto status = std::filesystem::status(path_, ec);
+  if (std::filesystem::is_directory(status)) throw std::runtime_error(path + ": is a directory");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A device or pipe (/dev/null, a FIFO): written in place, never replaced by a rename.
+    f_ = std::fopen(path_.c_str(), "wb");
+    if (!f_) throw std::runtime_error(path + ": cannot open for writing");
+    direct_ = true;
+    return;
+  }
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   f_ = std::fopen(tmp_.c_str(), "wb");
   if (!f_) throw std::runtime_error(path + ": cannot create output file");
 }
@@ -20,7 +32,7 @@ OutputFile::OutputFile(const std::string& path) : path_(path) {
 OutputFile::~OutputFile() {
   if (f_ && f_ != stdout) {
     std::fclose(f_);
-    if (!committed_) std::remove(tmp_.c_str());
+    if (!committed_ && !direct_) std::remove(tmp_.c_str());
   }
 }
 
@@ -30,8 +42,8 @@ void OutputFile::write(std::string_view text) {
 }
 
 void OutputFile::commit() {
-  if (f_ == stdout) {
-    std::fflush(stdout);
+  if (f_ == stdout || direct_) {
+    if (std::fflush(f_) != 0) throw std::runtime_error(path_ + ": write failed");
     committed_ = true;
     return;
   }

@@ -1,5 +1,6 @@
 #pragma once
 // Output files written whole or not at all: a temporary beside the target, renamed on commit().
+// Devices and pipes (/dev/null, FIFOs) are written in place: they cannot be replaced.
 // Numbers are written in the shortest form that reads back to the same double (byte-stable).
 #include <cstdio>
 #include <string>
@@ -22,6 +23,7 @@ class OutputFile {
   std::string path_, tmp_;
   std::FILE* f_ = nullptr;
   bool committed_ = false;
+  bool direct_ = false;  // a device or pipe, written in place
 };
 
 // Appends the shortest round-trip representation of v ("0" for −0).

@@ -1,5 +1,5 @@
 // The project's JSON polar: {"schema_version": 1, "name", "source", "tables": [{"re", "alpha_deg", "cl",
-// "cd", "cm"?, "cp_min"?}]}.
+// "cd", "cm"?, "cp_min"?}]}, and an optional "xfoil" object (how XFoil computed it; not read).
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/io/json_object.hpp"
 #include "hydrobem/io/polar_readers.hpp"
@@ -37,6 +37,7 @@ ParsedPolar read_polar_json(const std::string& path, const std::string&) {
     problems.add("/schema_version", "must be 1 (got " + std::to_string(*v) + ")");
   out.polar.name = root.string("name", false).value_or("");
   root.string("source", false);
+  if (const json* x = root.member("xfoil", false); x && !x->is_object()) problems.add("/xfoil", "must be an object");
   if (const json* tables = root.member("tables", true)) {
     if (!tables->is_array()) problems.add("/tables", "must be an array of tables");
     else
