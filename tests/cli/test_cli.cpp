@@ -1,6 +1,7 @@
 // The CLI as a user runs it: columns, determinism across thread counts, robustness over wide grids.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -174,4 +175,18 @@ TEST_CASE("loads reports sigma - cp_min and the margin at the blade position ask
   const double w = std::stod(u[tip][11]), r = std::stod(u[tip][0]);
   CHECK(u[tip][9] == d[tip][9]);
   CHECK(std::stod(d[tip][13]) - std::stod(u[tip][13]) == Approx(9.81 * 2.0 * r / (0.5 * w * w)).epsilon(1e-9));
+}
+
+TEST_CASE("output to a pipe is written in place and the pipe is not replaced", "[cli][output]") {
+  const std::string dir = temp_dir("cli-fifo");
+  const std::string fifo = dir + "/pipe", got = dir + "/got.csv";
+  REQUIRE(std::system(("mkfifo '" + fifo + "'").c_str()) == 0);
+  // A reader drains the pipe in the background while the CLI writes to it with -o.
+  const auto r = run_cli("curve '" + source_path("blades/rm1.json") + "' --tsr 6 -o '" + fifo + "' & cat '" + fifo + "' > '" + got +
+                         "'; wait");
+  std::ifstream in(got);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == curve_header);
+  CHECK(std::filesystem::is_fifo(fifo));
 }
