@@ -23,7 +23,8 @@ hydrobem_test(unit_tests
   unit/test_aerodyn_blade.cpp
   unit/test_current.cpp
   unit/test_off_axis.cpp
-  unit/test_cavitation.cpp)
+  unit/test_cavitation.cpp
+  unit/test_rotational.cpp)
 hydrobem_test(regression_tests regression/test_nrel5mw_ccblade.cpp)
 hydrobem_test(cli_tests cli/test_cli.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)
