@@ -25,7 +25,7 @@ double cut_point(const PowerCurveSamples& c, std::size_t i) {
   const double a = c.speed[i], b = c.speed[i + 1];
   if (c.parked[i] == c.parked[i + 1]) return b;
   const double cut = c.parked[i] ? c.cut_in : c.cut_out;
-  return cut > a && cut < b ? cut : 0.5 * (a + b);
+  return cut >= a && cut <= b ? cut : 0.5 * (a + b);  // a cut speed on a listed speed is the step itself
 }
 
 }  // namespace

@@ -71,6 +71,13 @@ std::string tail(const std::string& text, std::size_t lines) {
   return text.substr(pos == 0 ? 0 : pos + 1);
 }
 
+// The end of XFoil's output for an error message; after a crash, what preceded the backtrace.
+std::string log_excerpt(const std::string& log) {
+  const auto crash = log.find("Program received signal");
+  if (crash == std::string::npos) return tail(log, 12);
+  return tail(log.substr(0, crash), 8) + "XFoil crashed: " + log.substr(crash, log.find('\n', crash) - crash);
+}
+
 struct ProcessEnd {
   bool ok = false, timed_out = false, log_overflow = false;
 };
@@ -120,18 +127,16 @@ ProcessEnd run_process(const std::vector<std::string>& argv, const fs::path& dir
     if (end.timed_out || end.log_overflow) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  // TERM first so that Xvfb removes its lock file, then KILL whatever is left.
+  // TERM first, and a moment for Xvfb to remove its lock file; then KILL whatever is left.
   ::kill(-pid, SIGTERM);
-  for (int i = 0; i < 100; ++i) {
+  bool reaped = false;
+  for (int i = 0; i < 30 && ::kill(-pid, 0) == 0; ++i) {
     int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) break;
+    reaped = reaped || ::waitpid(pid, &status, WNOHANG) == pid;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (i == 99) {
-      ::kill(-pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-    }
   }
   ::kill(-pid, SIGKILL);
+  if (!reaped) ::waitpid(pid, nullptr, 0);
   return end;
 }
 
@@ -188,7 +193,7 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
   const std::string xfoil = find_on_path("xfoil"), xvfb = find_on_path("xvfb-run");
   std::vector<std::vector<Row>> out(segs.size());
   std::size_t first = 0;
-  int xvfb_failures = 0;
+  int xvfb_failures = 0, crashes = 0;
   while (first < segs.size()) {
     TempDir dir;
     if (!airfoil_file.empty()) std::ofstream(dir.path / "airfoil.dat") << airfoil_file;
@@ -213,12 +218,14 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
     }
     const ProcessEnd end = run_process(argv, dir.path, dir.path / "script.txt", dir.path / "log.txt", rq.timeout_s);
     log = slurp(dir.path / "log.txt");
+    { static std::atomic<int> dbg{0}; fs::copy(dir.path, "/tmp/xfdbg/" + std::to_string(::getpid()) + "_" + std::to_string(dbg++)); }
+    std::fprintf(stderr, "process %d segs %zu ok %d t/o %d\n", display_counter.load(), segs.size() - first, end.ok, end.timed_out);
     if (const auto v = log.find("Version "); v != std::string::npos) version = tokens(log.substr(v + 8, 16), " \t\r\n").at(0);
     const std::string what = (rq.naca.empty() ? rq.coords_file : "NACA " + rq.naca) + " at Re = " + num(rq.re);
     if (end.timed_out)
       throw std::runtime_error("xfoil: " + what + ": no result within the time limit of " + num(rq.timeout_s) +
                                " s; the XFoil process group was killed");
-    if (end.log_overflow) throw std::runtime_error("xfoil: " + what + ": runaway output (script out of step?):\n" + tail(log, 8));
+    if (end.log_overflow) throw std::runtime_error("xfoil: " + what + ": runaway output (script out of step?):\n" + log_excerpt(log));
     if (!end.ok && log.find("Xvfb failed to start") != std::string::npos && ++xvfb_failures < 3) continue;
     std::size_t last = first;  // the last segment that was reached
     for (std::size_t k = first; k < segs.size(); ++k)
@@ -227,8 +234,9 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
         last = k;
       }
     if (!fs::exists(dir.path / ("seg" + std::to_string(first) + ".txt")))
-      throw std::runtime_error("xfoil: " + what + ": XFoil stopped before computing any point:\n" + tail(log, 12));
-    first = end.ok ? segs.size() : last + 1;
+      throw std::runtime_error("xfoil: " + what + ": XFoil stopped before computing any point:\n" + log_excerpt(log));
+    // A few crashes cost a segment each; more mean the airfoil itself is the trouble.
+    first = end.ok || ++crashes > 4 ? segs.size() : last + 1;
   }
   return out;
 }
@@ -258,12 +266,17 @@ std::vector<Problem> validate(const XfoilRequest& r) {
   if (r.iterations < 1 || r.iterations > 10000) add("iterations", "must be in [1, 10000]");
   if (!(r.timeout_s > 0.0 && r.timeout_s <= 1e6)) add("timeout", "must be > 0 s and at most 1e6 s (got " + num(r.timeout_s) + ")");
   if (r.alpha.empty()) add("alpha", "needs at least one angle");
-  for (std::size_t i = 0; i < r.alpha.size(); ++i) {
+  for (std::size_t i = 0; i < r.alpha.size(); ++i) {  // the first offence only
     const double a = r.alpha[i] / deg;
-    if (!(std::isfinite(a) && std::fabs(a) <= 90.0)) add("alpha", "angles must be within ±90° (got " + num(a) + ")");
+    if (!(std::isfinite(a) && std::fabs(a) <= 90.0)) {
+      add("alpha", "angles must be within ±90° (got " + num(a) + ")");
+      break;
+    }
     // XFoil writes α with three decimals: closer angles could not be told apart in its output.
-    if (i > 0 && !(r.alpha[i] - r.alpha[i - 1] >= 0.01 * deg * (1 - 1e-9)))
+    if (i > 0 && !(r.alpha[i] - r.alpha[i - 1] >= 0.01 * deg * (1 - 1e-9))) {
       add("alpha", "angles must increase by at least 0.01° (" + num(r.alpha[i - 1] / deg) + ", " + num(a) + ")");
+      break;
+    }
   }
   return p;
 }
@@ -299,7 +312,15 @@ std::vector<std::pair<double, double>> read_airfoil_coordinates(const std::strin
       if (i > 0 && xy[i] == xy[i - 1] && problems.list().size() < 5)
         problems.add("point " + std::to_string(i + 1), "repeats the previous point (XFoil cannot spline it)");
     }
+    double area = 0.0;  // shoelace: a contour with no thickness crashes XFoil's paneling
+    for (std::size_t i = 0; i < xy.size(); ++i) {
+      const auto& [x0, y0] = xy[i];
+      const auto& [x1, y1] = xy[(i + 1) % xy.size()];
+      area += 0.5 * (x0 * y1 - x1 * y0);
+    }
     if (!(xmax - xmin > 0.0)) problems.add("", "the points have no chord (all x equal)");
+    else if (std::fabs(area) < 1e-4 * (xmax - xmin) * (xmax - xmin))
+      problems.add("", "the points enclose no area (an airfoil contour needs thickness)");
   }
   problems.throw_if_any(path);
   return xy;
@@ -410,6 +431,7 @@ XfoilRun run_xfoil(const XfoilRequest& rq) {
     if (!s->alpha_deg.empty()) pass1.push_back(*s);
   XfoilRun run;
   g.collect(run_segments(rq, airfoil_cmd, airfoil_file, pass1, run.log_tail, run.version));
+  const bool none = std::none_of(g.got.begin(), g.got.end(), [](const auto& r) { return r.has_value(); });
 
   // Retries, each missing point in its own re-initialised segment: directly; then in quarter and
   // sixteenth steps from the nearest converged point toward 0° (reached by marching), or from the
@@ -417,6 +439,7 @@ XfoilRun run_xfoil(const XfoilRequest& rq) {
   const std::pair<Approach, int> levels[] = {
       {Approach::direct, 1}, {Approach::near, 4}, {Approach::far, 4}, {Approach::near, 16}, {Approach::far, 16}};
   for (const auto& [how, division] : levels) {
+    if (none) break;  // nothing converged on either march: retrying point by point will not help
     std::vector<Segment> segs;
     for (std::size_t f = 0; f < g.deg.size(); ++f) {
       if (g.got[f]) continue;
@@ -451,11 +474,11 @@ XfoilRun run_xfoil(const XfoilRequest& rq) {
     t.cm.push_back(g.got[i]->cm);
     t.cp_min.push_back(g.got[i]->cp_min);
   }
-  run.log_tail = tail(run.log_tail, 20);
   if (t.alpha.empty())
     throw std::runtime_error("xfoil: " + (rq.naca.empty() ? rq.coords_file : "NACA " + rq.naca) + " at Re = " +
                              num(rq.re) + ": XFoil converged at none of the " + std::to_string(g.deg.size()) +
-                             " angles of attack:\n" + run.log_tail);
+                             " angles of attack:\n" + log_excerpt(run.log_tail));
+  run.log_tail = tail(run.log_tail, 20);
   return run;
 }
 
