@@ -11,7 +11,7 @@ endfunction()
 
 hydrobem_layer(core SOURCES hydrobem/core/error.cpp)
 hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp
-               hydrobem/polar/rotational.cpp
+               hydrobem/polar/rotational.cpp hydrobem/polar/polar_info.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
 hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp DEPS hydrobem::geometry)

@@ -39,6 +39,8 @@ std::vector<Problem> validate(const Blade& b) {
     if (!std::isfinite(s.twist)) p.push_back({at + "/twist_deg", "must be finite"});
     if (s.airfoil >= b.airfoils.size()) p.push_back({at + "/airfoil", "names no airfoil"});
   }
+  if (b.rotational_correction == RotationalCorrection::du_selig && !(b.rotational_tsr > 0.0 && b.rotational_tsr < 100.0))
+    bad("/rotational_correction/tsr", "must lie within (0, 100)", b.rotational_tsr);
   if (b.elements) {
     if (b.elements->count < 1 || b.elements->count > 10000) bad("/elements/count", "must lie within [1, 10000]", b.elements->count);
     if (b.stations.size() < 2 && !b.stations.empty())

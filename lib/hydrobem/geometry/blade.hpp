@@ -7,6 +7,7 @@
 
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/polar/polar.hpp"
+#include "hydrobem/polar/rotational.hpp"
 
 namespace hydrobem {
 
@@ -34,6 +35,9 @@ struct Blade {
   std::vector<Station> stations;
   std::vector<Polar> airfoils;
   std::optional<ElementSpec> elements;  // none: the stations are the elements
+  // 3-D rotational augmentation applied to every element's polars with its own r/R and c/r (model.md §2).
+  RotationalCorrection rotational_correction = RotationalCorrection::none;
+  double rotational_tsr = 7.0;  // λ of the Du–Selig correction
 };
 
 // Every violated rule, each naming its field as a JSON pointer of the blade-file schema.

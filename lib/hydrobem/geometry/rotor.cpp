@@ -51,14 +51,26 @@ Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
 
   // 360° extension where a table stops short (model.md §2); AR = R / c(0.75 R) by default.
   const ViternaOptions vo = viterna ? *viterna : default_extension(b);
-  std::vector<Polar> polars = b.airfoils;
-  for (auto& p : polars)
+  const auto extended = [&](Polar p) {
     for (auto& t : p.tables)
       if (!covers_360(t)) t = extend_360(t, vo);
+    return p;
+  };
+  // Without a rotational correction every element of an airfoil shares one extended polar.
+  std::vector<Polar> polars;
+  for (const auto& p : b.airfoils) polars.push_back(extended(p));
+  const bool rotational = b.rotational_correction != RotationalCorrection::none;
+  const auto polar_at = [&](std::size_t airfoil, double r, double chord) {
+    if (!rotational) return polars[airfoil];
+    Polar p = b.airfoils[airfoil];
+    for (auto& t : p.tables)
+      if (linear_lift(t)) t = correct_3d(t, b.rotational_correction, r / b.tip_radius, chord / r, b.rotational_tsr);
+    return extended(std::move(p));
+  };
 
   if (!b.elements) {
     for (const auto& s : b.stations)
-      rotor.elements.push_back({s.r, s.chord, s.twist, ElementPolar::from(polars[s.airfoil])});
+      rotor.elements.push_back({s.r, s.chord, s.twist, ElementPolar::from(polar_at(s.airfoil, s.r, s.chord))});
     return rotor;
   }
   const auto rs = column(b, &Station::r), cs = column(b, &Station::chord), ts = column(b, &Station::twist);
@@ -67,8 +79,9 @@ Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
     const auto& s0 = b.stations[seg.i];
     const auto& s1 = b.stations[seg.i + 1];
     const double w = (s0.airfoil == s1.airfoil) ? 0.0 : seg.t;
-    rotor.elements.push_back({r, lerp_at(cs, seg), lerp_at(ts, seg),
-                              ElementPolar::blend(polars[s0.airfoil], polars[s1.airfoil], w)});
+    const double chord = lerp_at(cs, seg);
+    rotor.elements.push_back({r, chord, lerp_at(ts, seg),
+                              ElementPolar::blend(polar_at(s0.airfoil, r, chord), polar_at(s1.airfoil, r, chord), w)});
   }
   return rotor;
 }

@@ -26,8 +26,10 @@ struct Rotor {
   double disc_radius() const;
 };
 
-// Builds the elements of a valid blade (validate() first). Tables that do not reach ±180° are
-// extended with Viterna, CDmax from the aspect ratio R/c(0.75R) unless `viterna` says otherwise.
+// Builds the elements of a valid blade (validate() first). The blade's rotational correction is applied
+// first, per element (tables without a zero-lift crossing, such as cylinders, are left as they are);
+// then tables that do not reach ±180° are extended with Viterna, CDmax from the aspect ratio
+// R/c(0.75R) unless `viterna` says otherwise.
 Rotor make_rotor(const Blade& blade, const ViternaOptions* viterna = nullptr);
 
 // The extension options make_rotor uses by default: AR = R / c(0.75 R) (model.md §2).

@@ -129,6 +129,25 @@ BladeFile read_blade_file(const std::string& path) {
       }
   }
 
+  // "rotational_correction": "none" | "snel" | "du-selig" | {"method": ..., "tsr": λ} (model.md §2).
+  if (const json* rc = root.member("rotational_correction", false)) {
+    const auto method = [&](const std::string& m, const std::string& where) {
+      if (m == "none") b.rotational_correction = RotationalCorrection::none;
+      else if (m == "snel") b.rotational_correction = RotationalCorrection::snel;
+      else if (m == "du-selig") b.rotational_correction = RotationalCorrection::du_selig;
+      else p.add(where, "must be \"none\", \"snel\" or \"du-selig\" (got \"" + m + "\")");
+    };
+    if (rc->is_string()) method(rc->get<std::string>(), "/rotational_correction");
+    else if (rc->is_object()) {
+      JsonObject ro(*rc, "/rotational_correction", p);
+      if (const auto m = ro.string("method", true)) method(*m, "/rotational_correction/method");
+      if (const auto t = ro.number("tsr", false)) b.rotational_tsr = *t;
+      ro.reject_unknown();
+    } else {
+      p.add("/rotational_correction", "must be a string or an object {\"method\", \"tsr\"}");
+    }
+  }
+
   if (const json* e = root.member("elements", false)) {
     JsonObject eo(*e, "/elements", p);
     ElementSpec spec;
@@ -211,6 +230,9 @@ std::string blade_file_json(const BladeFile& bf) {
     airfoils[a.name] = entry;
   }
   j["airfoils"] = airfoils;
+  if (b.rotational_correction != RotationalCorrection::none)
+    j["rotational_correction"] = {{"method", b.rotational_correction == RotationalCorrection::snel ? "snel" : "du-selig"},
+                                  {"tsr", b.rotational_tsr}};
   if (b.elements)
     j["elements"] = {{"count", b.elements->count}, {"spacing", b.elements->spacing == Spacing::uniform ? "uniform" : "cosine"}};
   return j.dump(2) + "\n";
