@@ -5,13 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "../support/input_files.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -19,24 +18,12 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Contains;
 using hydrobem::test::run_cli;
+using hydrobem::test::slurp;
 using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
+using hydrobem::test::write_text;
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  REQUIRE(out);
-  out << text;
-}
 
 std::vector<std::string> dir_listing(const fs::path& d) {
   std::vector<std::string> names;
@@ -57,11 +44,7 @@ std::string rm1_airfoils() {
 }
 
 // blades/bahaj2007.json with its polar path made absolute, for mutation.
-nlohmann::json bahaj() {
-  auto j = nlohmann::json::parse(slurp(source_path("blades/bahaj2007.json")));
-  for (auto& [name, a] : j["airfoils"].items()) a["file"] = source_path("blades/" + a["file"].get<std::string>());
-  return j;
-}
+nlohmann::json bahaj() { return hydrobem::test::shipped_blade_json("bahaj2007.json"); }
 
 // A blade file with chord -1 at station 3, in dir.
 std::string bad_blade(const std::string& dir) {
@@ -70,6 +53,12 @@ std::string bad_blade(const std::string& dir) {
   const std::string path = dir + "/bad_blade.json";
   write_text(path, j.dump(2));
   return path;
+}
+
+// Runs the CLI in dir on bad input: it must exit 2.
+void check_exits_2(const std::string& args, const std::string& dir) {
+  const auto r = run_cli(args, dir);
+  CHECK(r.exit_code == 2);
 }
 
 // Column → values of a curve CSV.
@@ -288,18 +277,9 @@ TEST_CASE("cli: a number too large for a double in a blade file exits 2 naming t
 TEST_CASE("cli: -o with bad input writes no file", "[cli][errors][output]") {
   const std::string dir = temp_dir("err-no-output");
   const std::string blade = bad_blade(dir);
-  SECTION("bad blade file") {
-    const auto r = run_cli("curve " + q(blade) + " --tsr 5 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
-  SECTION("bad LIST") {
-    const auto r = run_cli("curve " + q(rm1) + " --tsr 5:1:1 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
-  SECTION("loads with a bad blade file") {
-    const auto r = run_cli("loads " + q(blade) + " --speed 2 --tsr 5 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
+  SECTION("bad blade file") { check_exits_2("curve " + q(blade) + " --tsr 5 -o out.csv", dir); }
+  SECTION("bad LIST") { check_exits_2("curve " + q(rm1) + " --tsr 5:1:1 -o out.csv", dir); }
+  SECTION("loads with a bad blade file") { check_exits_2("loads " + q(blade) + " --speed 2 --tsr 5 -o out.csv", dir); }
   CHECK_FALSE(fs::exists(dir + "/out.csv"));
   CHECK(dir_listing(dir) == std::vector<std::string>{"bad_blade.json"});  // no temporary left either
 }
@@ -309,24 +289,14 @@ TEST_CASE("cli: -o with bad input leaves an existing file untouched", "[cli][err
   const std::string blade = bad_blade(dir);
   const std::string before = "this file was here before\n1,2,3\n";
   write_text(dir + "/out.csv", before);
-  SECTION("bad blade file") {
-    const auto r = run_cli("curve " + q(blade) + " --tsr 5 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
-  SECTION("bad LIST") {
-    const auto r = run_cli("curve " + q(rm1) + " --pitch 1e999 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
-  SECTION("--tsr with --rpm") {
-    const auto r = run_cli("curve " + q(rm1) + " --tsr 5 --rpm 3 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
-  }
+  SECTION("bad blade file") { check_exits_2("curve " + q(blade) + " --tsr 5 -o out.csv", dir); }
+  SECTION("bad LIST") { check_exits_2("curve " + q(rm1) + " --pitch 1e999 -o out.csv", dir); }
+  SECTION("--tsr with --rpm") { check_exits_2("curve " + q(rm1) + " --tsr 5 --rpm 3 -o out.csv", dir); }
   SECTION("import aerodyn with a bad BlAFID") {
     std::string text = slurp(rm1_dat);
     text.replace(text.find("1.704       6"), 13, "1.704       12");
     write_text(dir + "/blade.dat", text);
-    const auto r = run_cli("import aerodyn blade.dat --airfoils" + rm1_airfoils() + " --blades 2 --hub-radius 1 -o out.csv", dir);
-    CHECK(r.exit_code == 2);
+    check_exits_2("import aerodyn blade.dat --airfoils" + rm1_airfoils() + " --blades 2 --hub-radius 1 -o out.csv", dir);
   }
   CHECK(slurp(dir + "/out.csv") == before);
 }

@@ -2,12 +2,10 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
+#include "../support/input_files.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/aerodyn_blade.hpp"
 
@@ -17,65 +15,20 @@ namespace fs = std::filesystem;
 using Catch::Contains;
 using hydrobem::io::AeroDynNode;
 using hydrobem::io::read_aerodyn_blade;
+using hydrobem::test::deg_to_rad;
+using hydrobem::test::Outcome;
+using hydrobem::test::replaced;
+using hydrobem::test::slurp;
 
-constexpr double deg_to_rad = 3.14159265358979323846 / 180.0;
+fs::path rm1() { return hydrobem::test::source("blades/rm1/MHK_RM1_AeroDyn_Blade.dat"); }
 
-fs::path rm1() { return fs::path(HYDROBEM_SOURCE_DIR) / "blades/rm1/MHK_RM1_AeroDyn_Blade.dat"; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+// Writes text as <tmp>/hydrobem-unit-<pid>/aerodyn-<name>/blade.dat.
 fs::path write_temp(const std::string& name, const std::string& text) {
-  const fs::path d = fs::temp_directory_path() / ("hydrobem-unit-" + std::to_string(::getpid())) / ("aerodyn-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  const fs::path p = d / "blade.dat";
-  std::ofstream out(p, std::ios::binary);
-  REQUIRE(out);
-  out << text;
-  return p;
+  return hydrobem::test::write_temp("aerodyn", name, "blade.dat", text);
 }
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  REQUIRE(pos != std::string::npos);
-  return text.replace(pos, from.size(), to);
-}
-
-struct Outcome {
-  bool threw = false;
-  std::string file, what;
-  std::vector<hydrobem::Problem> problems;
-};
 
 Outcome try_read(const fs::path& p) {
-  Outcome o;
-  try {
-    read_aerodyn_blade(p.string());
-  } catch (const hydrobem::InputError& e) {
-    o.threw = true;
-    o.file = e.file();
-    o.what = e.what();
-    o.problems = e.problems();
-  }
-  return o;
-}
-
-bool has_problem(const Outcome& o, const std::string& where, const std::string& part) {
-  for (const auto& p : o.problems)
-    if (p.where == where && p.message.find(part) != std::string::npos) return true;
-  return false;
-}
-
-std::string list(const Outcome& o) {
-  std::string s;
-  for (const auto& p : o.problems) s += "  [" + p.where + "] " + p.message + "\n";
-  return s;
+  return hydrobem::test::capture([&] { read_aerodyn_blade(p.string()); });
 }
 
 // Node 7 of the RM1 file (line 13), as written.
@@ -84,15 +37,6 @@ const std::string node7 =
     "0.17802    0.0      0.0      0.0      0.0      0.0\n";
 
 }  // namespace
-
-#define CHECK_PROBLEM(path, o, where, part)                                               \
-  do {                                                                                    \
-    INFO("problems:\n" << list(o));                                                      \
-    REQUIRE((o).threw);                                                                   \
-    CHECK((o).file == (path).string());                                                  \
-    CHECK_THAT((o).what, Contains((path).string() + ": " + (where)) && Contains(part));   \
-    CHECK(has_problem((o), (where), (part)));                                             \
-  } while (0)
 
 TEST_CASE("aerodyn blade: the RM1 file as written", "[io][aerodyn]") {
   const auto nodes = read_aerodyn_blade(rm1().string());

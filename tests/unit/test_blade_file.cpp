@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
+#include "../support/input_files.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/blade_file.hpp"
 
@@ -20,95 +18,36 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using Catch::Contains;
+using hydrobem::test::deg_to_rad;
+using hydrobem::test::Outcome;
+using hydrobem::test::problem_list;
+using hydrobem::test::slurp;
+using hydrobem::test::source;
+using hydrobem::test::write_text;
 
-constexpr double deg_to_rad = 3.14159265358979323846 / 180.0;
-
-fs::path source(const std::string& rel) { return fs::path(HYDROBEM_SOURCE_DIR) / rel; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  REQUIRE(out);
-  out << text;
-}
-
-// A fresh directory per test case (ctest runs each case in its own process).
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hydrobem-unit-" + std::to_string(::getpid())) / ("blade-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A fresh directory per test case: <tmp>/hydrobem-unit-<pid>/blade-<name>/.
+fs::path fresh_dir(const std::string& name) { return hydrobem::test::fresh_dir("blade", name); }
 
 // blades/nrel5mw.json as text → JSON, with the polar paths made absolute (the shipped polars).
-json nrel() {
-  json j = json::parse(slurp(source("blades/nrel5mw.json")));
-  for (auto& [name, a] : j["airfoils"].items()) a["file"] = source("blades/" + a["file"].get<std::string>()).string();
-  return j;
-}
-
-struct Outcome {
-  bool threw = false;
-  std::string file, what;
-  std::vector<hydrobem::Problem> problems;
-};
+json nrel() { return hydrobem::test::shipped_blade_json("nrel5mw.json"); }
 
 Outcome load_path(const fs::path& p) {
-  Outcome o;
-  try {
-    hydrobem::io::read_blade_file(p.string());
-  } catch (const hydrobem::InputError& e) {
-    o.threw = true;
-    o.file = e.file();
-    o.what = e.what();
-    o.problems = e.problems();
-  }
-  return o;
+  return hydrobem::test::capture([&] { hydrobem::io::read_blade_file(p.string()); });
 }
 
-// Writes text as <tmp>/<name>/blade.json and reads it.
+// Writes text as blade.json in fresh_dir(name) and reads it.
 std::pair<fs::path, Outcome> load_text(const std::string& name, const std::string& text) {
-  const fs::path p = fresh_dir(name) / "blade.json";
-  write_text(p, text);
+  const fs::path p = hydrobem::test::write_temp("blade", name, "blade.json", text);
   return {p, load_path(p)};
 }
 
 std::pair<fs::path, Outcome> load_json(const std::string& name, const json& j) { return load_text(name, j.dump(2)); }
 
-bool has_problem(const Outcome& o, const std::string& where, const std::string& part) {
-  for (const auto& p : o.problems)
-    if (p.where == where && p.message.find(part) != std::string::npos) return true;
-  return false;
-}
-
-std::string list(const Outcome& o) {
-  std::string s;
-  for (const auto& p : o.problems) s += "  [" + p.where + "] " + p.message + "\n";
-  return s;
-}
-
 }  // namespace
-
-// The error names the file (in file() and in what()), the JSON pointer and the rule.
-#define CHECK_PROBLEM(path, o, where, part)                                                       \
-  do {                                                                                            \
-    INFO("problems:\n" << list(o));                                                              \
-    REQUIRE((o).threw);                                                                           \
-    CHECK((o).file == (path).string());                                                          \
-    CHECK_THAT((o).what, Contains((path).string() + ": " + (where)) && Contains(part));           \
-    CHECK(has_problem((o), (where), (part)));                                                     \
-  } while (0)
 
 TEST_CASE("blade file: the unmodified template loads (control for the mutation cases)", "[io][blade_file]") {
   const auto [path, o] = load_json("control", nrel());
-  INFO(list(o));
+  INFO(problem_list(o));
   CHECK_FALSE(o.threw);
 }
 

@@ -119,6 +119,19 @@ ElementState hand_loads(const BladeSection& s, LocalInflow v, double a, double a
   return e;
 }
 
+// The solver's rotor loads equal the reference average: thrust, torque and power to 1e-10 relative, hub
+// moments to 1e-10 thrust × tip radius, and the same unconverged element solves - none.
+void check_equals_reference(const RotorPerformance& p, const Loads& ref, double tip_radius) {
+  CHECK(rel(p.thrust, ref.thrust) < 1e-10);
+  CHECK(rel(p.torque, ref.torque) < 1e-10);
+  CHECK(rel(p.power, ref.power) < 1e-10);
+  const double TR = ref.thrust * tip_radius;
+  CHECK(std::fabs(p.tilt_moment - ref.my) < 1e-10 * TR);
+  CHECK(std::fabs(p.yaw_moment - ref.mz) < 1e-10 * TR);
+  CHECK(p.unconverged_elements == ref.unconverged);
+  CHECK(p.unconverged_elements == 0);
+}
+
 struct Rm1 {
   io::BladeFile bf = shipped("rm1");
   Rotor rotor = make_rotor(bf.blade);
@@ -206,16 +219,9 @@ TEST_CASE("yawed rotor without skew correction equals an independent azimuth ave
       o.azimuths = 16;
       const RotorPerformance p = solve(m.rotor, m.env, {U, omega, pitch, g, 0.0}, o);
       // Both sides solve the same residual to |Δφ| ≤ 1e-12 rad (possibly from different brackets):
-      // loads agree to ~1e-11 relative.
-      CHECK(rel(p.thrust, ref.thrust) < 1e-10);
-      CHECK(rel(p.torque, ref.torque) < 1e-10);
-      CHECK(rel(p.power, ref.power) < 1e-10);
-      const double TR = ref.thrust * m.rotor.tip_radius;
-      CHECK(std::fabs(p.tilt_moment - ref.my) < 1e-10 * TR);
-      CHECK(std::fabs(p.yaw_moment - ref.mz) < 1e-10 * TR);
-      // TSR 4 at ±30° includes hub elements with Vy = Ωr − U |sin γ| < 0 near ψ = π (or 0): solved too.
-      CHECK(p.unconverged_elements == ref.unconverged);
-      CHECK(p.unconverged_elements == 0);
+      // loads agree to ~1e-11 relative. TSR 4 at ±30° includes hub elements with Vy = Ωr − U |sin γ| < 0
+      // near ψ = π (or 0): solved too.
+      check_equals_reference(p, ref, m.rotor.tip_radius);
     }
   }
 }
@@ -232,14 +238,7 @@ TEST_CASE("yawed rotor with Pitt-Peters correction equals an independent azimuth
       const Loads ref = reference_average(m.rotor, m.env.fluid, omega, pitch, 16, inflow, g);
       const RotorPerformance p = solve(m.rotor, m.env, {U, omega, pitch, g, 0.0}, BemOptions{});
       // a0 to |Δφ| ≤ 1e-12 as above; the correction and the loads are closed-form: ~1e-11 relative.
-      CHECK(rel(p.thrust, ref.thrust) < 1e-10);
-      CHECK(rel(p.torque, ref.torque) < 1e-10);
-      CHECK(rel(p.power, ref.power) < 1e-10);
-      const double TR = ref.thrust * m.rotor.tip_radius;
-      CHECK(std::fabs(p.tilt_moment - ref.my) < 1e-10 * TR);
-      CHECK(std::fabs(p.yaw_moment - ref.mz) < 1e-10 * TR);
-      CHECK(p.unconverged_elements == ref.unconverged);
-      CHECK(p.unconverged_elements == 0);
+      check_equals_reference(p, ref, m.rotor.tip_radius);
     }
   }
 }

@@ -5,13 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
+#include "../support/input_files.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/polar_file.hpp"
 
@@ -22,32 +20,18 @@ using Catch::Contains;
 using hydrobem::Polar;
 using hydrobem::PolarTable;
 using hydrobem::io::read_polar;
+using hydrobem::test::deg_to_rad;
+using hydrobem::test::first_lines;
+using hydrobem::test::Outcome;
+using hydrobem::test::replaced;
+using hydrobem::test::slurp;
+using hydrobem::test::source;
 
-constexpr double deg_to_rad = 3.14159265358979323846 / 180.0;
-
-fs::path source(const std::string& rel) { return fs::path(HYDROBEM_SOURCE_DIR) / rel; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("hydrobem-unit-" + std::to_string(::getpid())) / ("polar-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// This file's temporary files: <tmp>/hydrobem-unit-<pid>/polar-<name>/.
+fs::path fresh_dir(const std::string& name) { return hydrobem::test::fresh_dir("polar", name); }
 
 fs::path write_temp(const std::string& name, const std::string& filename, const std::string& text) {
-  const fs::path p = fresh_dir(name) / filename;
-  std::ofstream out(p, std::ios::binary);
-  REQUIRE(out);
-  out << text;
-  return p;
+  return hydrobem::test::write_temp("polar", name, filename, text);
 }
 
 // Index of the row at alpha_deg (exact to 1e-12 rad), or -1.
@@ -57,53 +41,8 @@ long row_at(const PolarTable& t, double alpha_deg) {
   return -1;
 }
 
-struct Outcome {
-  bool threw = false;
-  std::string file, what;
-  std::vector<hydrobem::Problem> problems;
-};
-
 Outcome try_read(const fs::path& p) {
-  Outcome o;
-  try {
-    read_polar(p.string());
-  } catch (const hydrobem::InputError& e) {
-    o.threw = true;
-    o.file = e.file();
-    o.what = e.what();
-    o.problems = e.problems();
-  }
-  return o;
-}
-
-bool has_problem(const Outcome& o, const std::string& where, const std::string& part) {
-  for (const auto& p : o.problems)
-    if (p.where == where && p.message.find(part) != std::string::npos) return true;
-  return false;
-}
-
-std::string list(const Outcome& o) {
-  std::string s;
-  for (const auto& p : o.problems) s += "  [" + p.where + "] " + p.message + "\n";
-  return s;
-}
-
-// Replaces the first occurrence of `from` (which must exist).
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  REQUIRE(pos != std::string::npos);
-  return text.replace(pos, from.size(), to);
-}
-
-// The first n lines of text, each ended by '\n'.
-std::string first_lines(const std::string& text, int n) {
-  std::size_t pos = 0;
-  for (int i = 0; i < n; ++i) {
-    pos = text.find('\n', pos);
-    REQUIRE(pos != std::string::npos);
-    ++pos;
-  }
-  return text.substr(0, pos);
+  return hydrobem::test::capture([&] { read_polar(p.string()); });
 }
 
 bool strictly_increasing(const std::vector<double>& v) {
@@ -115,15 +54,6 @@ bool strictly_increasing(const std::vector<double>& v) {
 const std::string csv_ok = "alpha_deg,cl,cd\n-180,0,0.01\n-10,-0.5,0.02\n0,0.2,0.01\n10,1.0,0.02\n180,0,0.01\n";
 
 }  // namespace
-
-#define CHECK_PROBLEM(path, o, where, part)                                               \
-  do {                                                                                    \
-    INFO("problems:\n" << list(o));                                                      \
-    REQUIRE((o).threw);                                                                   \
-    CHECK((o).file == (path).string());                                                  \
-    CHECK_THAT((o).what, Contains((path).string() + ": " + (where)) && Contains(part));   \
-    CHECK(has_problem((o), (where), (part)));                                             \
-  } while (0)
 
 // ---------------------------------------------------------------------------------------------
 // Shipped files
