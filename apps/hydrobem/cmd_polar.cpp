@@ -1,5 +1,6 @@
 // hydrobem polar xfoil: airfoil polars from XFoil (a subprocess per Reynolds number) → a JSON polar.
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -74,6 +75,19 @@ int run(const XfoilArgs& a) {
     tables.push_back({{"re", r.table.re}, {"failed_alpha_deg", failed}});
   }
   meta["tables"] = tables;
+  for (const auto& r : runs) {
+    const std::string re_text = shortest(r.table.re);
+    if (!r.failed_alpha.empty()) {
+      std::string list;
+      for (double f : r.failed_alpha) list += (list.empty() ? "" : ", ") + shortest(std::round(f / deg * 1e9) / 1e9);
+      std::fprintf(stderr, "hydrobem polar xfoil: Re %s: %zu of %zu angles did not converge and are left out "
+                   "(listed in xfoil.tables[].failed_alpha_deg): %s\n", re_text.c_str(), r.failed_alpha.size(),
+                   rq.alpha.size(), list.c_str());
+    }
+    if (r.retry_timed_out)
+      std::fprintf(stderr, "hydrobem polar xfoil: Re %s: a retry run reached the --timeout limit and was stopped\n",
+                   re_text.c_str());
+  }
   out.write(io::polar_json(polar, {{"source", source(a, runs.front().version)}, {"xfoil", meta}}));
   out.commit();
   return 0;

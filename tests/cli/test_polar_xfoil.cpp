@@ -10,10 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
+#include "../support/input_files.hpp"
 #include "cli_run.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/io/polar_file.hpp"
@@ -23,8 +23,10 @@ namespace {
 namespace fs = std::filesystem;
 using Catch::Contains;
 using hydrobem::test::run_cli;
+using hydrobem::test::slurp;
 using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
+using hydrobem::test::write_text;
 
 bool have_xfoil() { return std::system("command -v xfoil >/dev/null 2>&1") == 0; }
 
@@ -35,13 +37,6 @@ bool have_xfoil() { return std::system("command -v xfoil >/dev/null 2>&1") == 0;
       return;                                                                                         \
     }                                                                                                 \
   } while (false)
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Agreement {
   std::size_t reference_points = 0, within = 0;
@@ -124,7 +119,7 @@ TEST_CASE("polar xfoil: two Reynolds numbers in parallel processes, one table ea
   auto blade = nlohmann::json::parse(slurp(source_path("blades/bahaj2007.json")));
   for (auto& s : blade["stations"]) s["airfoil"] = "NACA4415";
   blade["airfoils"] = {{"NACA4415", {{"file", d + "/p.json"}}}};
-  std::ofstream(d + "/blade.json") << blade.dump(2);
+  write_text(d + "/blade.json", blade.dump(2));
   const auto c = run_cli("curve '" + d + "/blade.json' --speed 1.5 --tsr 3:7:1");
   INFO(c.err);
   REQUIRE(c.exit_code == 0);
@@ -195,9 +190,9 @@ TEST_CASE("polar xfoil: bad input exits 2 naming the option or the file, and wri
   expect("--naca 4415 --re 1e6 --panels 1000", "--panels");
   expect("--naca 4415 --re 1e6 --timeout 0", "--timeout");
   expect("--naca 4415 --re 1e6 --jobs 0", "--jobs");
-  std::ofstream(d + "/garbage.dat") << "my airfoil\n0 0\nthis is not a coordinate\n1 2 3\n";
+  write_text(d + "/garbage.dat", "my airfoil\n0 0\nthis is not a coordinate\n1 2 3\n");
   expect("--coords '" + d + "/garbage.dat' --re 1e6", "garbage.dat: line 3");
-  std::ofstream(d + "/flat.dat") << "flat plate\n1 0\n0.8 0\n0.6 0\n0.4 0\n0.2 0\n0 0\n0.2 0\n0.4 0\n0.6 0\n0.8 0\n1 0\n";
+  write_text(d + "/flat.dat", "flat plate\n1 0\n0.8 0\n0.6 0\n0.4 0\n0.2 0\n0 0\n0.2 0\n0.4 0\n0.6 0\n0.8 0\n1 0\n");
   expect("--coords '" + d + "/flat.dat' --re 1e6", "flat.dat");
 }
 

@@ -186,10 +186,11 @@ std::atomic<int> display_counter{0};
 
 // Runs the segments in as many XFoil processes as it takes: after a crash (Debian's XFoil traps
 // floating-point exceptions) the segments after the one that was running go to a fresh process.
-// Returns the rows of each segment; `log` receives the last process's output.
+// Returns the rows of each segment; `log` receives the last process's output. Running out of time is
+// an error unless `timed_out` is given: it is then set, and the segments not reached give no rows.
 std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::string& airfoil_cmd,
                                            const std::string& airfoil_file, const std::vector<Segment>& segs,
-                                           std::string& log, std::string& version) {
+                                           std::string& log, std::string& version, bool* timed_out = nullptr) {
   const std::string xfoil = find_on_path("xfoil"), xvfb = find_on_path("xvfb-run");
   std::vector<std::vector<Row>> out(segs.size());
   std::size_t first = 0;
@@ -218,11 +219,9 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
     }
     const ProcessEnd end = run_process(argv, dir.path, dir.path / "script.txt", dir.path / "log.txt", rq.timeout_s);
     log = slurp(dir.path / "log.txt");
-    { static std::atomic<int> dbg{0}; fs::copy(dir.path, "/tmp/xfdbg/" + std::to_string(::getpid()) + "_" + std::to_string(dbg++)); }
-    std::fprintf(stderr, "process %d segs %zu ok %d t/o %d\n", display_counter.load(), segs.size() - first, end.ok, end.timed_out);
     if (const auto v = log.find("Version "); v != std::string::npos) version = tokens(log.substr(v + 8, 16), " \t\r\n").at(0);
     const std::string what = (rq.naca.empty() ? rq.coords_file : "NACA " + rq.naca) + " at Re = " + num(rq.re);
-    if (end.timed_out)
+    if (end.timed_out && !timed_out)
       throw std::runtime_error("xfoil: " + what + ": no result within the time limit of " + num(rq.timeout_s) +
                                " s; the XFoil process group was killed");
     if (end.log_overflow) throw std::runtime_error("xfoil: " + what + ": runaway output (script out of step?):\n" + log_excerpt(log));
@@ -233,6 +232,10 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
         out[k] = parse_polar_save(slurp(dir.path / ("seg" + std::to_string(k) + ".txt")));
         last = k;
       }
+    if (end.timed_out) {
+      *timed_out = true;
+      break;
+    }
     if (!fs::exists(dir.path / ("seg" + std::to_string(first) + ".txt")))
       throw std::runtime_error("xfoil: " + what + ": XFoil stopped before computing any point:\n" + log_excerpt(log));
     // A few crashes cost a segment each; more mean the airfoil itself is the trouble.
@@ -341,7 +344,6 @@ namespace {
 struct Grid {
   std::vector<double> deg;
   std::vector<std::optional<Row>> got;
-  std::vector<double> up_lead, down_lead;  // from 0° to a grid that starts far from it
 
   // The requested angle that XFoil's three-decimal α denotes, if any.
   std::optional<std::size_t> index(double a) const {
@@ -367,21 +369,41 @@ struct Grid {
     const double toward = pos ? deg[f] - deg[lo] : deg[hi] - deg[f], away = pos ? deg[hi] - deg[f] : deg[f] - deg[lo];
     return toward > 0.0 ? toward : away > 0.0 ? away : 1.0;
   }
-  // The converged points from the start of f's march out to `to`, as the first pass marched.
-  std::vector<double> march_to(std::size_t to) const {
-    std::vector<double> path = deg[to] >= 0.0 ? up_lead : down_lead;
-    if (deg[to] >= 0.0) {
-      for (std::size_t i = 0; i <= to; ++i)
-        if (deg[i] >= 0.0 && got[i]) path.push_back(deg[i]);
-    } else {
-      for (std::size_t i = deg.size(); i-- > to;)
-        if (deg[i] < 0.0 && got[i]) path.push_back(deg[i]);
+  // A march out along one side of 0°, after a lead-in from 0° when the side starts far from it. As a
+  // retry (q > 0) it ends at the last missing point, takes steps of spacing/q before each missing one,
+  // and starts at the nearest converged point across 0° when the side's first point is missing.
+  Segment march(bool up, int q) const {
+    std::vector<std::size_t> side;
+    for (std::size_t i = 0; i < deg.size(); ++i)
+      if ((deg[i] >= 0.0) == up) side.push_back(i);
+    if (!up) std::reverse(side.begin(), side.end());
+    std::size_t end = q == 0 ? side.size() : 0;
+    for (std::size_t k = 0; q > 0 && k < side.size(); ++k)
+      if (!got[side[k]]) end = k + 1;
+    Segment s{true, {}};
+    if (end == 0) return s;
+    std::optional<double> prev;
+    if (q > 0 && !got[side[0]])
+      if (const auto o = converged_neighbour(side[0], true)) s.alpha_deg.push_back(*(prev = deg[*o]));
+    const double h = side.size() > 1 ? std::fabs(deg[side[1]] - deg[side[0]]) : 1.0, start = std::fabs(deg[side[0]]);
+    for (int k = up ? 0 : 1; start > h && k * h < start - h * 1e-6; ++k) s.alpha_deg.push_back(*(prev = (up ? k : -k) * h));
+    for (std::size_t k = 0; k < end; ++k) {
+      const std::size_t i = side[k];
+      if (q > 0 && !got[i] && prev) append_steps(s, *prev, i, q);
+      else s.alpha_deg.push_back(deg[i]);
+      prev = deg[i];
     }
-    return path;
+    return s;
+  }
+  // From `from` (exclusive) to point f (inclusive) in steps of at most spacing(f)/q.
+  void append_steps(Segment& s, double from, std::size_t f, int q) const {
+    const double d = deg[f] - from;
+    const int n = std::clamp(static_cast<int>(std::ceil(std::fabs(d) / (spacing(f) / q) - 1e-9)), 1, 64);
+    for (int k = 1; k <= n; ++k) s.alpha_deg.push_back(k == n ? deg[f] : from + d * k / n);
   }
 };
 
-enum class Approach { direct, near, far };
+enum class Approach { direct, march, beyond };
 
 }  // namespace
 
@@ -413,51 +435,40 @@ XfoilRun run_xfoil(const XfoilRequest& rq) {
   for (double a : rq.alpha) g.deg.push_back(std::round(a / deg * 1e9) / 1e9);
   g.got.resize(g.deg.size());
   // Pass 1: 0 → max, then re-initialised, 0 → min.
-  Segment up{false, {}}, down{true, {}};
-  for (double a : g.deg) (a >= 0.0 ? up : down).alpha_deg.push_back(a);
-  std::reverse(down.alpha_deg.begin(), down.alpha_deg.end());
-  if (!up.alpha_deg.empty()) {
-    const double h = up.alpha_deg.size() > 1 ? up.alpha_deg[1] - up.alpha_deg[0] : 1.0;
-    for (int k = 0; k * h < up.alpha_deg[0] - h * 1e-6 && up.alpha_deg[0] > h; ++k) g.up_lead.push_back(k * h);
-  }
-  if (!down.alpha_deg.empty()) {
-    const double h = down.alpha_deg.size() > 1 ? down.alpha_deg[0] - down.alpha_deg[1] : 1.0;
-    for (int k = 1; k * h < -down.alpha_deg[0] - h * 1e-6 && -down.alpha_deg[0] > h; ++k) g.down_lead.push_back(-k * h);
-  }
-  up.alpha_deg.insert(up.alpha_deg.begin(), g.up_lead.begin(), g.up_lead.end());
-  down.alpha_deg.insert(down.alpha_deg.begin(), g.down_lead.begin(), g.down_lead.end());
   std::vector<Segment> pass1;
-  for (auto* s : {&up, &down})
-    if (!s->alpha_deg.empty()) pass1.push_back(*s);
+  for (bool up : {true, false})
+    if (Segment s = g.march(up, 0); !s.alpha_deg.empty()) pass1.push_back(std::move(s));
   XfoilRun run;
   g.collect(run_segments(rq, airfoil_cmd, airfoil_file, pass1, run.log_tail, run.version));
   const bool none = std::none_of(g.got.begin(), g.got.end(), [](const auto& r) { return r.has_value(); });
 
-  // Retries, each missing point in its own re-initialised segment: directly; then in quarter and
-  // sixteenth steps from the nearest converged point toward 0° (reached by marching), or from the
-  // one beyond it.
-  const std::pair<Approach, int> levels[] = {
-      {Approach::direct, 1}, {Approach::near, 4}, {Approach::far, 4}, {Approach::near, 16}, {Approach::far, 16}};
-  for (const auto& [how, division] : levels) {
-    if (none) break;  // nothing converged on either march: retrying point by point will not help
+  // Retries: each missing point re-initialised and computed directly; then marches out again with
+  // quarter, then sixteenth steps before each missing point; then each approached from the converged
+  // point beyond it. A retry process that runs out of time leaves its points missing.
+  const std::pair<Approach, int> levels[] = {{Approach::direct, 1}, {Approach::march, 4}, {Approach::beyond, 4},
+                                             {Approach::march, 16}, {Approach::beyond, 16}};
+  for (const auto& [how, q] : levels) {
+    if (none || run.retry_timed_out) break;  // nothing converged on either march: retries will not help
     std::vector<Segment> segs;
-    for (std::size_t f = 0; f < g.deg.size(); ++f) {
-      if (g.got[f]) continue;
-      Segment s{true, {g.deg[f]}};
-      if (how != Approach::direct) {
-        const auto from = g.converged_neighbour(f, how == Approach::near);
-        if (!from) continue;
-        const bool same_side = (g.deg[*from] >= 0.0) == (g.deg[f] >= 0.0);
-        s.alpha_deg = how == Approach::near && same_side ? g.march_to(*from) : std::vector<double>{g.deg[*from]};
-        const double a0 = g.deg[*from], d = g.deg[f] - a0;
-        const int n = std::clamp(static_cast<int>(std::ceil(std::fabs(d) / (g.spacing(f) / division) - 1e-9)), 1, 64);
-        for (int k = 1; k <= n; ++k) s.alpha_deg.push_back(a0 + d * k / n);
+    if (how == Approach::march) {
+      for (bool up : {true, false})
+        if (Segment s = g.march(up, q); !s.alpha_deg.empty()) segs.push_back(std::move(s));
+    } else {
+      for (std::size_t f = 0; f < g.deg.size(); ++f) {
+        if (g.got[f]) continue;
+        Segment s{true, {g.deg[f]}};
+        if (how == Approach::beyond) {
+          const auto from = g.converged_neighbour(f, false);
+          if (!from) continue;
+          s.alpha_deg = {g.deg[*from]};
+          g.append_steps(s, g.deg[*from], f, q);
+        }
+        segs.push_back(std::move(s));
       }
-      segs.push_back(std::move(s));
     }
     if (segs.empty()) continue;
     std::string log;
-    g.collect(run_segments(rq, airfoil_cmd, airfoil_file, segs, log, run.version));
+    g.collect(run_segments(rq, airfoil_cmd, airfoil_file, segs, log, run.version, &run.retry_timed_out));
     run.log_tail = log;
   }
 

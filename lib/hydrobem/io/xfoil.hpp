@@ -28,6 +28,7 @@ struct XfoilRun {
   std::vector<double> failed_alpha;  // radians: requested points that never converged
   std::string log_tail;             // the end of XFoil's output (last process), for diagnostics
   std::string version;              // as XFoil reports it, e.g. "6.99"
+  bool retry_timed_out = false;     // a retry process hit the time limit: its points may be missing
 };
 
 // Every rule the request breaks; `where` is the field's name ("naca", "coords", "re", "ncrit",
@@ -42,12 +43,13 @@ bool valid_naca4(const std::string& digits);
 // x, y of an XFoil coordinates file, checked; InputError names the file and the line.
 std::vector<std::pair<double, double>> read_airfoil_coordinates(const std::string& path);
 
-// Throws InputError (file "xfoil") when xfoil is not on PATH, or when there is neither xvfb-run
-// nor a DISPLAY for XFoil's graphics (Debian's build cannot run with graphics switched off).
+// InputError (naming xfoil and how to install it) when xfoil is not on PATH, or when there is neither
+// xvfb-run nor a DISPLAY for XFoil's graphics (Debian's build crashes with graphics switched off).
 void require_xfoil();
 
 // One Reynolds number. InputError for a bad request, std::runtime_error when XFoil cannot be run,
-// times out, or converges at no point at all.
+// its first pass (the two marches) runs out of time, or it converges at no point at all. A retry
+// process that runs out of time is stopped and sets retry_timed_out; its points stay failed.
 XfoilRun run_xfoil(const XfoilRequest& request);
 
 // Several Reynolds numbers (request.re is ignored), up to `jobs` XFoil processes at a time; results
