@@ -83,5 +83,15 @@ Command add_loads(CLI::App& root);
 Command add_import(CLI::App& root);
 Command add_power_curve(CLI::App& root);
 Command add_polar(CLI::App& root);
+// The tools of `hydrobem polar`, each added to the polar group.
+Command add_polar_xfoil(CLI::App& polar);
+Command add_polar_extend(CLI::App& polar);
+Command add_polar_correct3d(CLI::App& polar);
+Command add_polar_convert(CLI::App& polar);
+Command add_polar_info(CLI::App& polar);
+
+// Reads a polar file (any supported format) and writes one, the format chosen by the output's extension
+// (.json, .csv, .dat = AeroDyn AirfoilInfo v1.01); `source` is recorded where the format has room.
+void write_polar_file(const std::string& path, const Polar& polar, const std::string& source);
 
 }  // namespace hydrobem::cli

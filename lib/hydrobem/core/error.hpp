@@ -9,9 +9,9 @@ namespace hydrobem {
 // One violated rule: where (JSON pointer or line) and what; `file` when it lies in another file than
 // the error's own (a polar named by a blade file).
 struct Problem {
-  std::string where;    // e.g. "/stations/3/chord_m" or "line 42"
-  std::string message;  // e.g. "must be > 0 (got -1.2)"
-  std::string file;     // empty: the InputError's file
+  std::string where{};    // e.g. "/stations/3/chord_m" or "line 42"
+  std::string message{};  // e.g. "must be > 0 (got -1.2)"
+  std::string file{};     // empty: the InputError's file
 };
 
 // Every problem found in one input, collected before reporting (style.md, "Errors").

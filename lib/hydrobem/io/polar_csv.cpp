@@ -1,6 +1,7 @@
 // CSV polar: one header row naming columns alpha_deg, cl, cd and optionally cm, cp_min, re (case-insensitive);
 // XFoil's extra columns cdp, xtr_top, xtr_bot are allowed and ignored. Rows with several re values
 // form one table per value, in file order.
+#include <cmath>
 #include <map>
 
 #include "hydrobem/core/constants.hpp"
@@ -57,6 +58,10 @@ ParsedPolar read_polar_csv(const std::string& path, const std::string& text) {
     bool ok = true;
     for (std::size_t i = 0; i < cols.size(); ++i) {
       if (cols[i] == ignored) continue;
+      if ((cols[i] == cm || cols[i] == cp_min) && tok[i].empty()) {  // an empty cell: unavailable there
+        v[cols[i]] = std::nan("");
+        continue;
+      }
       const auto x = parse_number(tok[i]);
       if (!x) {
         problems.add(where, "field " + std::to_string(i + 1) + " ('" + std::string(tok[i]) + "') is not a finite number");

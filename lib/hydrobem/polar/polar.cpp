@@ -78,7 +78,8 @@ std::vector<PolarFault> validate(const Polar& polar) {
       if (!std::isfinite(t.cl[i])) faults.push_back({it, row, "cl", "must be finite"});
       if (!std::isfinite(t.cd[i])) faults.push_back({it, row, "cd", "must be finite"});
       else if (t.cd[i] < 0.0) faults.push_back({it, row, "cd", "must be >= 0 " + got(t.cd[i])});
-      if (t.has_cm() && !std::isfinite(t.cm[i])) faults.push_back({it, row, "cm", "must be finite"});
+      if (t.has_cm() && std::isinf(t.cm[i])) faults.push_back({it, row, "cm", "must be finite"});
+      if (t.has_cp_min() && std::isinf(t.cp_min[i])) faults.push_back({it, row, "cp_min", "must be finite"});
     }
     if (t.alpha.front() < -M_PI - 1e-9 || t.alpha.back() > M_PI + 1e-9)
       faults.push_back({it, -1, "alpha_deg", "must lie within [-180, 180] degrees"});

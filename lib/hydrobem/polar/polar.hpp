@@ -20,6 +20,7 @@ struct PolarTable {
 struct Polar {
   std::string name;
   std::vector<PolarTable> tables;  // sorted by increasing re
+  std::string source{};            // provenance, as the file states it (may be empty)
 
   bool has_cp_min() const;  // every table carries cp_min
 };
@@ -32,7 +33,8 @@ struct PolarFault {
   std::string message;
 };
 
-// Every fault: empty polar/table, mismatched column lengths, non-finite values, alpha not strictly
+// Every fault: empty polar/table, mismatched column lengths, non-finite values (NaN in cm and cp_min
+// means "unavailable" and is allowed), alpha not strictly
 // increasing (an exact repeat of the previous row is tolerated), cd < 0, duplicate or unsorted Re.
 std::vector<PolarFault> validate(const Polar& polar);
 
