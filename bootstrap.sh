@@ -8,7 +8,7 @@ cd "$(dirname "$0")"
 mode=${1:-run}
 [ $# -gt 0 ] && shift
 
-packages=(g++ cmake make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev catch2)
+packages=(g++ cmake make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev catch2 xfoil xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
