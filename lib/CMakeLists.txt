@@ -21,5 +21,5 @@ hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydro
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
-               hydrobem/io/xfoil.cpp hydrobem/io/polar_write.cpp
+               hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
                DEPS hydrobem::control nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

@@ -2,28 +2,20 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
-#include <spawn.h>
 #include <stdexcept>
-#include <sys/wait.h>
 #include <thread>
-#include <unistd.h>
 
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/subprocess.hpp"
 #include "hydrobem/io/text.hpp"
-
-extern char** environ;
 
 namespace hydrobem::io {
 
@@ -36,29 +28,6 @@ std::string num(double v) {
   std::snprintf(b, sizeof b, "%.10g", v);
   return b;
 }
-
-std::string find_on_path(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  for (const auto dir : tokens(path ? path : "", ":")) {
-    const fs::path p = fs::path(dir) / name;
-    if (::access(p.c_str(), X_OK) == 0 && fs::is_regular_file(p)) return p.string();
-  }
-  return {};
-}
-
-// Removed with everything in it when the run ends, however it ends.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string tmpl = (fs::temp_directory_path() / "hydrobem-xfoil-XXXXXX").string();
-    if (!::mkdtemp(tmpl.data())) throw std::runtime_error("xfoil: cannot create a temporary directory");
-    path = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -76,68 +45,6 @@ std::string log_excerpt(const std::string& log) {
   const auto crash = log.find("Program received signal");
   if (crash == std::string::npos) return tail(log, 12);
   return tail(log.substr(0, crash), 8) + "XFoil crashed: " + log.substr(crash, log.find('\n', crash) - crash);
-}
-
-struct ProcessEnd {
-  bool ok = false, timed_out = false, log_overflow = false;
-};
-
-// Runs argv in `dir` with stdin from `script` and stdout+stderr to `log`, as the leader of its own
-// process group so that a timeout kills xvfb-run, Xvfb and xfoil together.
-ProcessEnd run_process(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& script,
-                       const fs::path& log, double timeout_s) {
-  posix_spawn_file_actions_t fa;
-  posix_spawnattr_t attr;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawnattr_init(&attr);
-  posix_spawn_file_actions_addchdir_np(&fa, dir.c_str());
-  posix_spawn_file_actions_addopen(&fa, 0, script.c_str(), O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  sigset_t none, defaults;
-  sigemptyset(&none);
-  sigemptyset(&defaults);
-  for (int s : {SIGINT, SIGTERM, SIGPIPE, SIGCHLD, SIGUSR1}) sigaddset(&defaults, s);
-  posix_spawnattr_setsigmask(&attr, &none);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setpgroup(&attr, 0);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  const int err = posix_spawn(&pid, args[0], &fa, &attr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
-  if (err != 0) throw std::runtime_error("xfoil: cannot start " + argv[0] + ": " + std::strerror(err));
-
-  constexpr std::uintmax_t max_log = 64u << 20;  // XFoil loops on its prompt if the script desyncs
-  const auto start = std::chrono::steady_clock::now();
-  ProcessEnd end;
-  for (int tick = 0;; ++tick) {
-    int status = 0;
-    if (::waitpid(pid, &status, WNOHANG) == pid) {
-      end.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-      return end;
-    }
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::error_code ec;
-    end.timed_out = t > timeout_s;
-    end.log_overflow = tick % 16 == 0 && fs::file_size(log, ec) > max_log;
-    if (end.timed_out || end.log_overflow) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  // TERM first, and a moment for Xvfb to remove its lock file; then KILL whatever is left.
-  ::kill(-pid, SIGTERM);
-  bool reaped = false;
-  for (int i = 0; i < 30 && ::kill(-pid, 0) == 0; ++i) {
-    int status = 0;
-    reaped = reaped || ::waitpid(pid, &status, WNOHANG) == pid;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(-pid, SIGKILL);
-  if (!reaped) ::waitpid(pid, nullptr, 0);
-  return end;
 }
 
 // One stretch of the polar: optional boundary-layer re-initialisation, then ALFA at each angle.
@@ -196,7 +103,7 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
   std::size_t first = 0;
   int xvfb_failures = 0, crashes = 0;
   while (first < segs.size()) {
-    TempDir dir;
+    TempDir dir("hydrobem-xfoil");
     if (!airfoil_file.empty()) std::ofstream(dir.path / "airfoil.dat") << airfoil_file;
     std::string s = airfoil_cmd + "\nPPAR\nN " + std::to_string(rq.panels) + "\n\n\nOPER\nVISC " + num(rq.re) +
                     "\nMACH " + num(rq.mach) + "\nVPAR\nN " + num(rq.ncrit) + "\n\nITER " +
