@@ -11,7 +11,6 @@
 namespace hydrobem::cli {
 
 namespace {
-[[noreturn]] void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
 
 double number(std::string_view t, const std::string& option, const std::string& text) {
   const auto v = io::parse_number(t);
@@ -26,6 +25,8 @@ int decimals(std::string_view t) {
 }
 
 }  // namespace
+
+void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   constexpr std::size_t max_values = 10'000'000;

@@ -13,6 +13,9 @@
 
 namespace hydrobem::cli {
 
+// InputError("command line", option, rule): a bad option value (exit code 2).
+[[noreturn]] void bad(const std::string& option, const std::string& rule);
+
 // "start:stop:step" (inclusive), "a,b,c" or one value. InputError names the option and the rule.
 std::vector<double> parse_list(const std::string& text, const std::string& option);
 

@@ -26,8 +26,6 @@ struct PowerCurveArgs {
   InflowFlags inflow;
 };
 
-[[noreturn]] void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
-
 // "MIN:MAX" with MIN ≤ MAX.
 std::pair<double, double> range(const std::string& text, const std::string& option) {
   const auto parts = io::tokens(text, ":");
