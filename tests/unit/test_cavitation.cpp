@@ -8,7 +8,7 @@
 #include "hydrobem/bem/cavitation.hpp"
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/bem/solve.hpp"
-#include "rotors.hpp"
+#include "../support/rotors.hpp"
 
 using namespace hydrobem;
 using test::shipped;

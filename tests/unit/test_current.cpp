@@ -5,7 +5,7 @@
 
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/inflow/current.hpp"
-#include "rotors.hpp"
+#include "../support/rotors.hpp"
 
 using namespace hydrobem;
 using test::shipped;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "hydrobem/bem/solve.hpp"
-#include "rotors.hpp"
+#include "../support/rotors.hpp"
 
 using namespace hydrobem;
 using test::shipped;

@@ -6,7 +6,7 @@
 
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/bem/solve.hpp"
-#include "rotors.hpp"
+#include "../support/rotors.hpp"
 
 using namespace hydrobem;
 using test::shipped;

@@ -4,7 +4,7 @@
 
 #include "hydrobem/bem/integrate.hpp"
 #include "hydrobem/bem/solve.hpp"
-#include "rotors.hpp"
+#include "../support/rotors.hpp"
 
 using namespace hydrobem;
 using test::shipped;
