@@ -4,7 +4,6 @@
 #include <cmath>
 #include <exception>
 #include <memory>
-#include <omp.h>
 #include <optional>
 
 #include "cli_common.hpp"

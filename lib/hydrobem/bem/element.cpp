@@ -223,7 +223,7 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
 }
 
 double phi_guess_from(const ElementState& n, LocalInflow v) {
-  if (!n.converged() || n.status != ElementStatus::converged) return std::nan("");
+  if (n.status != ElementStatus::converged) return std::nan("");  // only a solved neighbour says anything
   return std::atan2(v.vx * (1.0 - n.a), v.vy * (1.0 + n.ap));
 }
 
