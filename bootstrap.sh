@@ -21,9 +21,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
 fi
 
-if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
-fi
+# Configure every time (cheap once configured): a configure that failed earlier leaves a cache but no build files.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
 cmake --build build -j2 >&2
 
 case "$mode" in
