@@ -8,7 +8,9 @@ cd "$(dirname "$0")"
 mode=${1:-run}
 [ $# -gt 0 ] && shift
 
-packages=(g++ cmake make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev catch2 xfoil xvfb xauth)
+# xvfb's recommends, which --no-install-recommends leaves out: XFoil under Xvfb needs xauth (for xvfb-run)
+# and the X core fonts of xfonts-base (without them XFoil exits at its first plot, X_OpenFont BadName).
+packages=(g++ cmake make libeigen3-dev libnlopt-cxx-dev libcli11-dev nlohmann-json3-dev catch2 xfoil xvfb xauth xfonts-base)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

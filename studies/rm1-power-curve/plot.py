@@ -4,8 +4,13 @@ import csv
 import json
 import math
 import os
+import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:  # one clear line instead of a traceback; run.sh then exits non-zero
+    sys.exit("rm1-power-curve: plot skipped: matplotlib is not installed for " + sys.executable
+             + "; install it with `apt-get install python3-matplotlib`")
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -2,8 +2,13 @@
 import csv
 import math
 import os
+import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:  # one clear line instead of a traceback; run.sh then exits non-zero
+    sys.exit("rm1-yaw: plot skipped: matplotlib is not installed for " + sys.executable
+             + "; install it with `apt-get install python3-matplotlib`")
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

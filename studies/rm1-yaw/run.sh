@@ -25,4 +25,8 @@ echo "rm1-yaw: design TSR at 2 m/s = $tsr" >&2
 # 4. Figure (matplotlib lives in the system Python).
 py=python3
 [ -x /usr/bin/python3 ] && py=/usr/bin/python3
-"$py" "$study/plot.py"
+if ! command -v "$py" >/dev/null; then
+  echo "rm1-yaw: plot skipped: no python3; install it with \`apt-get install python3 python3-matplotlib\`" >&2
+  exit 1
+fi
+"$py" "$study/plot.py"  # without matplotlib: one line saying what to install, exit 1

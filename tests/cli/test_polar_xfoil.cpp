@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 #include "../support/input_files.hpp"
 #include "cli_run.hpp"
@@ -220,4 +222,75 @@ TEST_CASE("polar xfoil: a run over its time limit is killed with a clear error, 
   CHECK_THAT(r.err, Contains("time limit of 0.001 s"));
   CHECK(seconds < 10.0);
   CHECK(!fs::exists(d + "/p.json"));
+}
+
+namespace {
+
+// `polar xfoil` with fake programs first on PATH (written to d/bin as shell scripts); the rest of PATH
+// follows unless `only_fakes`. Independent of what is installed.
+hydrobem::test::CliResult run_with_fakes(const std::string& d, const std::vector<std::pair<std::string, std::string>>& fakes,
+                                         const std::string& env = "", bool only_fakes = false) {
+  fs::create_directories(d + "/bin");
+  for (const auto& [name, body] : fakes) {
+    write_text(d + "/bin/" + name, "#!/bin/sh\n" + body);
+    fs::permissions(d + "/bin/" + name, fs::perms::owner_all);
+  }
+  const std::string path = "PATH='" + d + "/bin'" + (only_fakes ? "" : ":\"$PATH\"");
+  const std::string cmd = path + " " + env + " '" + HYDROBEM_CLI + "' polar xfoil --naca 4415 --re 1e6 -o '" + d +
+                          "/p.json' >/dev/null 2>'" + d + "/err' </dev/null";
+  const int status = std::system(cmd.c_str());
+  hydrobem::test::CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.err = slurp(d + "/err");
+  return r;
+}
+
+// xvfb-run -a -n N xfoil: runs its last argument.
+const std::pair<std::string, std::string> fake_xvfb_run{"xvfb-run", "for a; do :; done\nexec \"$a\"\n"};
+
+}  // namespace
+
+TEST_CASE("polar xfoil: X fonts missing under Xvfb: the error names xfonts-base", "[cli][xfoil][errors]") {
+  const std::string d = temp_dir("xfoil-no-fonts");
+  // What Debian's XFoil prints at PPAR when Xvfb has no core fonts (xvfb installed without recommends).
+  const auto r = run_with_fakes(d, {fake_xvfb_run, {"xfoil", "echo ' XFOIL   c>'\n"
+                                                            "echo 'X Error of failed request:  BadName (named color or font does not exist)' >&2\n"
+                                                            "echo '  Major opcode of failed request:  45 (X_OpenFont)' >&2\n"
+                                                            "exit 1\n"}});
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Contains("NACA 4415 at Re = 1000000: XFoil could not open the X fonts it draws with"));
+  CHECK_THAT(r.err, Contains("install them with `apt-get install xfonts-base`"));
+  CHECK_THAT(r.err, !Contains("stopped before computing any point"));
+  CHECK(!fs::exists(d + "/p.json"));
+}
+
+TEST_CASE("polar xfoil: a display that cannot be opened or started says what to install", "[cli][xfoil][errors]") {
+  const std::string xfoil_no_display = "echo ' XFOIL   c>   Cannot open display...aborting'\nexit 1\n";
+  SECTION("no xvfb-run, DISPLAY set to a display that is not there") {
+    const std::string d = temp_dir("xfoil-no-display");
+    const auto r = run_with_fakes(d, {{"xfoil", xfoil_no_display}}, "DISPLAY=:987", true);
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Contains("could not open the X display DISPLAY=':987'"));
+    CHECK_THAT(r.err, Contains("apt-get install xvfb xauth xfonts-base"));
+    CHECK(!fs::exists(d + "/p.json"));
+  }
+  SECTION("under xvfb-run, XFoil cannot open its display") {
+    const std::string d = temp_dir("xfoil-xvfb-display");
+    const auto r = run_with_fakes(d, {fake_xvfb_run, {"xfoil", xfoil_no_display}});
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Contains("could not open the virtual X display of xvfb-run"));
+    CHECK_THAT(r.err, Contains("apt-get install xvfb xauth xfonts-base"));
+  }
+  SECTION("Xvfb does not start") {
+    const std::string d = temp_dir("xfoil-xvfb-fails");
+    const auto r = run_with_fakes(d, {{"xvfb-run", "echo 'xvfb-run: error: Xvfb failed to start' >&2\nexit 1\n"},
+                                      {"xfoil", "exit 0\n"}});
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Contains("Xvfb failed to start"));
+    CHECK_THAT(r.err, Contains("apt-get install xvfb xauth xfonts-base"));
+  }
 }

@@ -7,7 +7,13 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <vector>
 
 #include "hydrobem/bem/solve.hpp"
@@ -360,4 +366,36 @@ TEST_CASE("rm1-power-curve study - a fine grid from cut-in to cut-out gives 1979
   const Resource r = Resource::rayleigh(1.5);
   CHECK(c.energy.hours_at_rated ==
         Approx((weibull_cdf(r, 3.0) - weibull_cdf(r, 1.909141)) * hours_per_year).epsilon(rel));
+}
+
+// Without matplotlib, plot.py says in one line what to install and exits non-zero (run.sh then fails
+// after writing the results). `python3 -I -S` has no site-packages, so matplotlib cannot be found
+// whether or not python3-matplotlib is installed.
+TEST_CASE("studies: plot.py without matplotlib says what to install in one line", "[regression][studies]") {
+  const std::string py = ::access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "";
+  if (py.empty()) {
+    WARN("/usr/bin/python3 is not installed: skipping");
+    return;
+  }
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("hydrobem-studies-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const std::string study : {"rm1-yaw", "rm1-power-curve"}) {
+    const fs::path err = dir / (study + ".err");
+    const std::string cmd = py + " -I -S '" + HYDROBEM_SOURCE_DIR + "/studies/" + study + "/plot.py' >/dev/null 2>'" +
+                            err.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string msg = text.str();
+    INFO(study << ": " << msg);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) != 0);
+    CHECK(std::count(msg.begin(), msg.end(), '\n') == 1);
+    CHECK(msg.find(study + ": plot skipped") == 0);
+    CHECK(msg.find("apt-get install python3-matplotlib") != std::string::npos);
+    CHECK(msg.find("Traceback") == std::string::npos);
+  }
+  fs::remove_all(dir);
 }

@@ -89,6 +89,30 @@ std::vector<Row> parse_polar_save(const std::string& text) {
   return rows;
 }
 
+// What a missing or broken X display looks like in XFoil's log, as the cause and the command that
+// fixes it; "" when the log shows none. Debian's XFoil draws with X11 even headless: PPAR opens a window
+// and its core fonts, which a minimal Xvfb does not have without xfonts-base.
+std::string display_problem(const std::string& log, bool under_xvfb) {
+  const std::string l = lower(log);
+  const auto has = [&](const char* s) { return l.find(s) != std::string::npos; };
+  const std::string install = "`apt-get install xvfb xauth xfonts-base`";
+  const auto x_error = l.find("x error of failed request");
+  const std::string said = x_error == std::string::npos ? "" : " (" + log.substr(x_error, log.find('\n', x_error) - x_error) + ")";
+  if (has("x_openfont") || (x_error != std::string::npos && has("badname")))
+    return "XFoil could not open the X fonts it draws with" + said + ": install them with `apt-get install xfonts-base`";
+  if (has("xauth command not found")) return "xvfb-run needs xauth: install it with `apt-get install xauth`";
+  if (has("xvfb failed to start"))
+    return "the virtual X display did not start (xvfb-run: Xvfb failed to start, 3 tries): install or repair it with " + install;
+  if (has("cannot open display")) {
+    if (under_xvfb) return "XFoil could not open the virtual X display of xvfb-run: install or repair it with " + install;
+    const char* d = std::getenv("DISPLAY");
+    return std::string("XFoil could not open the X display DISPLAY='") + (d ? d : "") +
+           "': start an X server there, or install Xvfb (hydrobem then runs XFoil under xvfb-run) with " + install;
+  }
+  if (x_error != std::string::npos) return "XFoil's X display failed" + said + "; XFoil under Xvfb needs " + install;
+  return "";
+}
+
 std::atomic<int> display_counter{0};
 
 // Runs the segments in as many XFoil processes as it takes: after a crash (Debian's XFoil traps
@@ -133,6 +157,9 @@ std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::st
                                " s; the XFoil process group was killed");
     if (end.log_overflow) throw std::runtime_error("xfoil: " + what + ": runaway output (script out of step?):\n" + log_excerpt(log));
     if (!end.ok && log.find("Xvfb failed to start") != std::string::npos && ++xvfb_failures < 3) continue;
+    if (!end.ok)
+      if (const std::string why = display_problem(log, !xvfb.empty()); !why.empty())
+        throw std::runtime_error("xfoil: " + what + ": " + why);
     std::size_t last = first;  // the last segment that was reached
     for (std::size_t k = first; k < segs.size(); ++k)
       if (fs::exists(dir.path / ("seg" + std::to_string(k) + ".txt"))) {
