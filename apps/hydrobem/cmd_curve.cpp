@@ -11,6 +11,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
+#include "table_output.hpp"
 
 namespace hydrobem::cli {
 
@@ -22,13 +23,28 @@ struct CurveArgs {
   std::optional<std::string> rpm, tilt;  // rpm instead of --tsr; tilt defaults to the blade file's
   ModelFlags model;
   InflowFlags inflow;
+  OutputFlags output_flags;
   int threads = 0;
   bool strict = false, progress = false;
 };
 
-constexpr const char* header =
-    "speed_mps,tsr,rpm,pitch_deg,yaw_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,fy_N,fz_N,tilt_moment_Nm,"
-    "yaw_moment_Nm,root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg\n";
+// The columns of a row, in CSV order; the first 16 are always finite.
+std::vector<Column> columns() {
+  return {{"speed_mps", "speed", "m/s", 4},  {"tsr", "tsr", "-", 4},
+          {"rpm", "rpm", "rpm", 5},          {"pitch_deg", "pitch", "deg", 4},
+          {"yaw_deg", "yaw", "deg", 4},      {"cp", "cp", "-", 4},
+          {"ct", "ct", "-", 4},              {"cq", "cq", "-", 4},
+          {"power_W", "power", "W", 5},      {"thrust_N", "thrust", "N", 5},
+          {"torque_Nm", "torque", "N m", 5}, {"fy_N", "fy", "N", 4},
+          {"fz_N", "fz", "N", 4},            {"tilt_moment_Nm", "tilt_moment", "N m", 4},
+          {"yaw_moment_Nm", "yaw_moment", "N m", 4},
+          {"root_flap_moment_range_Nm", "root_flap_moment_range", "N m", 4},
+          {"min_cavitation_margin", "min_cavitation_margin", "-", 4},
+          {"cavitating", "cavitating", "", 0},
+          {"converged", "converged", "", 0},
+          {"unconverged_elements", "unconverged_elements", "", 0},
+          {"tilt_deg", "tilt", "deg", 4}};
+}
 
 // The grid, fastest index last: speed, TSR/rpm, pitch, yaw, tilt.
 struct Grid {
@@ -47,6 +63,7 @@ struct Grid {
 };
 
 int run(const CurveArgs& a) {
+  const TableWriter writer(columns(), a.output_flags, a.output);
   Grid g;
   const bool by_rpm = a.rpm.has_value();
   g.speed = parse_list(a.speed, "--speed");
@@ -76,7 +93,7 @@ int run(const CurveArgs& a) {
   };
 
   io::OutputFile out(a.output);
-  out.write(header);
+  out.write(writer.header());
   Progress progress("curve", total, a.progress);
   // Rows are solved and formatted in parallel, then written in grid order.
   constexpr std::size_t chunk = 4096;
@@ -94,24 +111,17 @@ int run(const CurveArgs& a) {
         const OperatingPoint op = point(idx);
         const RotorPerformance r = solve(rotor, env, op, options);
         const double x = g.x[idx.x];  // the grid values are echoed exactly
-        const double fields[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
-                                 g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
-                                 r.tilt_moment, r.yaw_moment, r.root_flap_moment_range};
+        const bool has_margin = !std::isnan(r.min_cavitation_margin);
+        const double cells[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
+                                g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
+                                r.tilt_moment, r.yaw_moment, r.root_flap_moment_range,
+                                r.min_cavitation_margin, has_margin ? double(r.min_cavitation_margin < 0.0) : std::nan(""),
+                                double(r.converged()), double(r.unconverged_elements), g.tilt[idx.t]};
+        for (std::size_t c = 0; c < 16; ++c)
+          if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
         std::string& row = rows[i];
         row.clear();
-        for (double f : fields) {
-          if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
-          io::append_number(row, f);
-          row += ',';
-        }
-        const bool has_margin = !std::isnan(r.min_cavitation_margin);
-        append_cell(row, r.min_cavitation_margin);
-        row += has_margin ? (r.min_cavitation_margin < 0.0 ? ",1," : ",0,") : ",,";
-        row += r.converged() ? "1," : "0,";
-        row += std::to_string(r.unconverged_elements);
-        row += ',';
-        io::append_number(row, g.tilt[idx.t]);
-        row += '\n';
+        writer.append_row(row, cells);
         row_converged[i] = r.converged();
         row_margin[i] = has_margin;
       } catch (...) {
@@ -159,7 +169,8 @@ Command add_curve(CLI::App& root) {
   app->add_option("--threads", args->threads, "Worker threads (0: all cores)")->default_str("0");
   app->add_flag("--strict", args->strict, "Exit with code 3 when any point has unconverged elements");
   app->add_flag("--progress", args->progress, "Show progress on stderr even when it is not a terminal");
-  app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
+  app->add_option("-o,--output", args->output, "Output file (default: standard output)");
+  args->output_flags.add_to(*app);
   app->footer(
       "LIST is start:stop:step (inclusive), a,b,c or one value. Rows run over speed, then TSR/rpm, pitch, yaw and\n"
       "tilt (fastest). Axial uniform points use the axial solver; others average --azimuths blade positions.\n"

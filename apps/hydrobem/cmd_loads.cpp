@@ -9,6 +9,7 @@
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/io/output.hpp"
+#include "table_output.hpp"
 
 namespace hydrobem::cli {
 
@@ -20,10 +21,36 @@ struct LoadsArgs {
   std::optional<double> tilt;
   ModelFlags model;
   InflowFlags inflow;
+  OutputFlags output_flags;
   bool strict = false;
 };
 
+// Cells left empty at an unloaded element: a, ap, phi_deg, alpha_deg, cl, cd, re, inflow_speed_mps,
+// sigma, cp_min, cavitation_margin.
+constexpr std::size_t induction_derived[] = {1, 2, 3, 4, 5, 6, 7, 11, 13, 14, 15};
+
+// The columns of a row, in CSV order.
+std::vector<Column> columns() {
+  return {{"r_m", "r", "m", 5},
+          {"a", "a", "-", 4},
+          {"ap", "ap", "-", 4},
+          {"phi_deg", "phi", "deg", 4},
+          {"alpha_deg", "alpha", "deg", 4},
+          {"cl", "cl", "-", 4},
+          {"cd", "cd", "-", 4},
+          {"re", "re", "-", 4},
+          {"F", "F", "-", 4},
+          {"normal_force_Npm", "normal_force", "N/m", 5},
+          {"tangential_force_Npm", "tangential_force", "N/m", 5},
+          {"inflow_speed_mps", "inflow_speed", "m/s", 4},
+          {"converged", "converged", "", 0},
+          {"sigma", "sigma", "-", 4},
+          {"cp_min", "cp_min", "-", 4},
+          {"cavitation_margin", "cavitation_margin", "-", 4}};
+}
+
 int run(const LoadsArgs& a) {
+  const TableWriter writer(columns(), a.output_flags, a.output);
   require_range(a.speed, "--speed", 1e-6, 1e3);
   require_range(a.tsr, "--tsr", 0.0, 1e3);
   require_range(a.pitch, "--pitch", -180.0, 180.0);
@@ -42,32 +69,25 @@ int run(const LoadsArgs& a) {
   const auto states = solve_elements_at(rotor, env, op, options, psi);
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
 
-  std::string text =
-      "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged,"
-      "sigma,cp_min,cavitation_margin\n";
+  std::string text = writer.header();
   int unconverged = 0;
   for (std::size_t i = 0; i < states.size(); ++i) {
     const ElementState& s = states[i];
-    const double fields[] = {rotor.elements[i].r, s.a, s.ap, s.phi / deg, s.alpha / deg, s.cl, s.cd, s.re, s.F,
-                             s.normal_force, s.tangential_force, s.inflow_speed};
-    for (double f : fields) {
-      if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite element state at element " + std::to_string(i));
-      io::append_number(text, f);
-      text += ',';
-    }
-    text += s.converged() ? "1," : "0,";
     // Cavitation at this position's depth (model.md §5); empty where unavailable.
     double sigma = std::nan(""), cp_min = std::nan("");
     if (env.site.hub_depth && s.inflow_speed > 0.0)
       sigma = cavitation_number(env.fluid, *env.site.hub_depth - element_frame(rotor.elements[i].r, psi, rotor.precone, axes).height,
                                 s.inflow_speed);
     if (rotor.elements[i].polar.has_cp_min()) cp_min = rotor.elements[i].polar.lookup(s.alpha, s.re).cp_min;
-    append_cell(text, sigma);
-    text += ',';
-    append_cell(text, cp_min);
-    text += ',';
-    append_cell(text, cavitation_margin(sigma, cp_min, options.cavitation_safety_factor));
-    text += '\n';
+    double cells[] = {rotor.elements[i].r, s.a, s.ap, s.phi / deg, s.alpha / deg, s.cl, s.cd, s.re, s.F,
+                      s.normal_force, s.tangential_force, s.inflow_speed, double(s.converged()),
+                      sigma, cp_min, cavitation_margin(sigma, cp_min, options.cavitation_safety_factor)};
+    for (std::size_t c = 0; c < 12; ++c)
+      if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite element state at element " + std::to_string(i));
+    // F = 0 (model.md §3): no load by definition, and its induction-free state means nothing: left empty.
+    if (s.status == ElementStatus::unloaded)
+      for (std::size_t c : induction_derived) cells[c] = std::nan("");
+    writer.append_row(text, cells);
     unconverged += s.converged() ? 0 : 1;
   }
   io::OutputFile out(a.output);
@@ -98,7 +118,10 @@ Command add_loads(CLI::App& root) {
   args->model.add_to(*app);
   args->inflow.add_to(*app);
   app->add_flag("--strict", args->strict, "Exit with code 3 when any element did not converge");
-  app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
+  app->add_option("-o,--output", args->output, "Output file (default: standard output)");
+  args->output_flags.add_to(*app);
+  app->footer("An element with F = 0 (at the tip or hub with that loss on) carries no load: its induction-derived\n"
+              "cells (a, ap, phi_deg, alpha_deg, cl, cd, re, inflow_speed_mps, sigma, cp_min, cavitation_margin) are empty.");
   return {app, [args] { return run(*args); }};
 }
 

@@ -12,6 +12,7 @@
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/resource_file.hpp"
 #include "hydrobem/io/text.hpp"
+#include "table_output.hpp"
 
 namespace hydrobem::cli {
 
@@ -24,6 +25,7 @@ struct PowerCurveArgs {
   std::optional<double> rpm;
   ModelFlags model;
   InflowFlags inflow;
+  OutputFlags output_flags;
 };
 
 // "MIN:MAX" with MIN ≤ MAX.
@@ -52,7 +54,26 @@ Resource parse_resource(const std::string& text) {
   return io::read_resource_histogram(text);
 }
 
+// The columns of a row, in CSV order; the first 9 are always finite.
+std::vector<Column> columns() {
+  return {{"speed_mps", "speed", "m/s", 4},
+          {"rpm", "rpm", "rpm", 5},
+          {"tsr", "tsr", "-", 4},
+          {"pitch_deg", "pitch", "deg", 4},
+          {"power_W", "power", "W", 5},
+          {"thrust_N", "thrust", "N", 5},
+          {"torque_Nm", "torque", "N m", 5},
+          {"cp", "cp", "-", 4},
+          {"ct", "ct", "-", 4},
+          {"min_cavitation_margin", "min_cavitation_margin", "-", 4},
+          {"region", "region", "", 0},
+          {"limits_held", "limits_held", "", 0},
+          {"shaft_power_W", "shaft_power", "W", 5},
+          {"converged", "converged", "", 0}};
+}
+
 int run(const PowerCurveArgs& a) {
+  const TableWriter writer(columns(), a.output_flags, a.output);
   const auto speeds = parse_list(a.speeds, "--speeds");
   for (double u : speeds) require_range(u, "--speeds", 0.0, 1e3);
   require_range(a.rated_power, "--rated-power", 1e-9, 1e12);
@@ -100,20 +121,15 @@ int run(const PowerCurveArgs& a) {
   const PowerCurve pc = power_curve(rotor, env, speeds, s, options);
   const auto& points = pc.points;
 
-  std::string text = "speed_mps,rpm,tsr,pitch_deg,power_W,thrust_N,torque_Nm,cp,ct,min_cavitation_margin,region,limits_held,shaft_power_W,converged\n";
+  std::string text = writer.header();
   int not_held = 0, unconverged = 0;
   for (const auto& p : points) {
-    const double fields[] = {p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
-                             p.rotor.cp, p.rotor.ct};
-    for (double f : fields) {
-      if (!std::isfinite(f)) throw std::runtime_error("internal error: non-finite power-curve value at " + std::to_string(p.speed) + " m/s");
-      io::append_number(text, f);
-      text += ',';
-    }
-    append_cell(text, p.rotor.min_cavitation_margin);
-    text += ',' + std::to_string(static_cast<int>(p.region)) + (p.limits_held ? ",1," : ",0,");
-    io::append_number(text, p.rotor.power);
-    text += p.rotor.converged() ? ",1\n" : ",0\n";
+    const double cells[] = {p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
+                            p.rotor.cp, p.rotor.ct, p.rotor.min_cavitation_margin, double(static_cast<int>(p.region)),
+                            double(p.limits_held), p.rotor.power, double(p.rotor.converged())};
+    for (std::size_t c = 0; c < 9; ++c)
+      if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite power-curve value at " + std::to_string(p.speed) + " m/s");
+    writer.append_row(text, cells);
     not_held += p.limits_held ? 0 : 1;
     unconverged += p.rotor.converged() ? 0 : 1;
   }
@@ -175,7 +191,8 @@ Command add_power_curve(CLI::App& root) {
   app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
-  app->add_option("-o,--output", args->output, "Output CSV (default: standard output)");
+  app->add_option("-o,--output", args->output, "Output file (default: standard output)");
+  args->output_flags.add_to(*app);
   app->footer("region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).");
   return {app, [args] { return run(*args); }};
 }

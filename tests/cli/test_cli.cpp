@@ -104,14 +104,15 @@ TEST_CASE("loads gives one finite row per element with the documented columns", 
   CHECK(r.out.substr(0, r.out.find('\n')) ==
         "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged,"
         "sigma,cp_min,cavitation_margin");
-  for (std::size_t i = 1; i < rows.size(); ++i) {
+  for (std::size_t i = 2; i < 32; ++i) {
     REQUIRE(all_finite(rows[i], 12));
     CHECK(rows[i][12] == "1");
   }
   CHECK(rows[1][0] == "1");     // the hub station
-  CHECK(rows[32][0] == "10");   // the tip station carries no load (F = 0)
+  CHECK(rows[32][0] == "10");   // the tip station carries no load (F = 0); its state cells are empty
   CHECK(std::stod(rows[32][9]) == 0.0);
   CHECK(std::stod(rows[32][8]) == 0.0);
+  CHECK(rows[32][12] == "1");
 }
 
 TEST_CASE("curve and loads agree: integrating loads' forces gives curve's thrust", "[cli][loads][curve]") {
@@ -170,8 +171,9 @@ TEST_CASE("loads reports sigma - cp_min and the margin at the blade position ask
   const auto u = parse_csv(up.out), d = parse_csv(down.out);
   REQUIRE(u[0].size() == 16);
   CHECK(u[0][13] == "sigma");
-  // Same loads in axial flow, but the tip is 2 r deeper when pointing down: σ grows by ρ g 2r / (½ρW²).
-  const std::size_t tip = u.size() - 1;
+  // Same loads in axial flow, but the outermost loaded element is 2 r deeper when pointing down:
+  // σ grows by ρ g 2r / (½ρW²). (The tip node itself, F = 0, has no σ.)
+  const std::size_t tip = u.size() - 2;
   const double w = std::stod(u[tip][11]), r = std::stod(u[tip][0]);
   CHECK(u[tip][9] == d[tip][9]);
   CHECK(std::stod(d[tip][13]) - std::stod(u[tip][13]) == Approx(9.81 * 2.0 * r / (0.5 * w * w)).epsilon(1e-9));
