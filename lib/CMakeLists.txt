@@ -15,7 +15,8 @@ hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
 hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp DEPS hydrobem::geometry)
-hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp DEPS hydrobem::inflow)
+hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
+               hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp

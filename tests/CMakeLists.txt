@@ -24,8 +24,10 @@ hydrobem_test(unit_tests
   unit/test_current.cpp
   unit/test_off_axis.cpp
   unit/test_cavitation.cpp
-  unit/test_rotational.cpp)
-hydrobem_test(regression_tests regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp)
-hydrobem_test(cli_tests cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp
+  unit/test_rotational.cpp
+  unit/test_blade_elements.cpp
+  unit/test_discretisation.cpp)
+hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp)
+hydrobem_test(cli_tests cli/test_elements.cpp cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp
   cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <omp.h>
 
+#include "hydrobem/bem/discretisation.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/profile_file.hpp"
@@ -130,6 +131,51 @@ void append_cell(std::string& row, double v) {
 
 LoadedRotor load_rotor(const std::string& path) {
   LoadedRotor out{io::read_blade_file(path), {}};
+  out.rotor = make_rotor(out.file.blade);
+  return out;
+}
+
+void RotorFlags::add_to(CLI::App& app) {
+  command_ = "hydrobem " + app.get_name();
+  app.add_option("--elements", elements,
+                 "Analysis elements N[:uniform|cosine] (interpolated, uniform by default) or 'stations'; "
+                 "overrides the blade file's \"elements\"");
+}
+
+std::optional<Elements> RotorFlags::parsed() const {
+  if (elements.empty()) return std::nullopt;
+  if (elements == "stations") return Elements::stations();
+  const auto colon = elements.find(':');
+  const std::string count = elements.substr(0, colon), spacing = colon == std::string::npos ? "uniform" : elements.substr(colon + 1);
+  const auto n = io::parse_number(count);
+  if (!n || *n != std::floor(*n) || count.find_first_of(".eE") != std::string::npos)
+    bad("--elements", "expected N[:uniform|cosine] with N a whole number, or stations (got '" + elements + "')");
+  if (*n < 1 || *n > 10000) bad("--elements", "N must lie within [1, 10000] (got '" + elements + "')");
+  ElementSpec spec{static_cast<int>(*n), Spacing::uniform};
+  if (spacing == "cosine") spec.spacing = Spacing::cosine;
+  else if (spacing != "uniform") bad("--elements", "spacing must be uniform or cosine (got '" + spacing + "')");
+  return Elements(spec);
+}
+
+LoadedRotor RotorFlags::load(const std::string& path, const BemOptions& options, double speed) const {
+  const std::optional<Elements> flag = parsed();
+  io::BladeFile file = io::read_blade_file(path);
+  if (flag) {
+    file.blade.elements = *flag;
+    for (const auto& p : validate(file.blade))
+      if (p.where.rfind("/elements", 0) == 0) bad("--elements", p.message);
+  }
+  if (!file.blade.elements.stated() && file.blade.stations.size() >= 2 && speed > 0.0) {
+    const DiscretisationEstimate e = estimate_discretisation(file.blade, file.fluid, options, speed);
+    if (e.change() > discretisation_tolerance)
+      std::fprintf(stderr,
+                   "%s: %s: its %zu stations are the analysis elements; Cp at TSR %.1f changes by %.2f %% and Ct by "
+                   "%.2f %% with %d cosine-spaced elements: add --elements %d:cosine (or \"elements\" to the file; \"elements\": "
+                   "\"stations\" to keep them and silence this)\n",
+                   command_.c_str(), path.c_str(), e.stations, e.tsr, 100.0 * std::fabs(e.cp_change()),
+                   100.0 * std::fabs(e.ct_change()), e.refined.count, e.refined.count);
+  }
+  LoadedRotor out{std::move(file), {}};
   out.rotor = make_rotor(out.file.blade);
   return out;
 }

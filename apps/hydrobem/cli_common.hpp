@@ -45,6 +45,22 @@ struct LoadedRotor {
 };
 LoadedRotor load_rotor(const std::string& path);
 
+// --elements N[:uniform|cosine] | stations, on every command that solves: overrides the blade file's
+// "elements" (model.md §2). load() reads the blade file, applies the flag and builds the rotor; when
+// neither states the elements and the stations are a coarse discretisation (estimate_discretisation
+// beyond discretisation_tolerance), it says so on stderr with the flag that removes the error.
+struct RotorFlags {
+  std::string elements;  // empty: as the blade file says
+  void add_to(CLI::App& app);
+  // The flag's elements (nullopt when not given); InputError naming --elements when malformed.
+  std::optional<Elements> parsed() const;
+  // `options` and `speed` (m/s) set the estimate's model and Reynolds number; outputs never depend on it.
+  LoadedRotor load(const std::string& path, const BemOptions& options, double speed) const;
+
+ private:
+  std::string command_ = "hydrobem";
+};
+
 // Why a cavitation margin cannot be computed for this rotor and site ("" when it can).
 std::string cavitation_unavailable_reason(const LoadedRotor& rotor, const Environment& env);
 

@@ -23,6 +23,7 @@ struct CurveArgs {
   std::optional<std::string> rpm, tilt;  // rpm instead of --tsr; tilt defaults to the blade file's
   ModelFlags model;
   InflowFlags inflow;
+  RotorFlags rotor_flags;
   OutputFlags output_flags;
   int threads = 0;
   bool strict = false, progress = false;
@@ -77,7 +78,7 @@ int run(const CurveArgs& a) {
   set_threads(a.threads);
   BemOptions options = a.model.options();
   a.inflow.apply(options);
-  const LoadedRotor lr = load_rotor(a.blade);
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, g.speed.front());
   g.tilt = a.tilt ? parse_list(*a.tilt, "--tilt") : std::vector<double>{lr.file.blade.tilt / deg};
   for (double t : g.tilt) require_range(t, "--tilt", -89.0, 89.0);
   const Environment env = a.inflow.environment(lr.file);
@@ -166,6 +167,7 @@ Command add_curve(CLI::App& root) {
   app->add_option("--tilt", args->tilt, "Tilt LIST (deg), default the blade file's tilt_deg");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
+  args->rotor_flags.add_to(*app);
   app->add_option("--threads", args->threads, "Worker threads (0: all cores)")->default_str("0");
   app->add_flag("--strict", args->strict, "Exit with code 3 when any point has unconverged elements");
   app->add_flag("--progress", args->progress, "Show progress on stderr even when it is not a terminal");

@@ -21,6 +21,7 @@ struct LoadsArgs {
   std::optional<double> tilt;
   ModelFlags model;
   InflowFlags inflow;
+  RotorFlags rotor_flags;
   OutputFlags output_flags;
   bool strict = false;
 };
@@ -58,7 +59,7 @@ int run(const LoadsArgs& a) {
   require_range(a.azimuth, "--azimuth", -360.0, 360.0);
   BemOptions options = a.model.options();
   a.inflow.apply(options);
-  const LoadedRotor lr = load_rotor(a.blade);
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, a.speed);
   const double tilt = a.tilt.value_or(lr.file.blade.tilt / deg);
   require_range(tilt, "--tilt", -89.0, 89.0);
   const Environment env = a.inflow.environment(lr.file);
@@ -117,6 +118,7 @@ Command add_loads(CLI::App& root) {
   app->add_option("--azimuth", args->azimuth, "Blade position (deg, 0 = blade up, increasing with rotation)")->default_str("0");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
+  args->rotor_flags.add_to(*app);
   app->add_flag("--strict", args->strict, "Exit with code 3 when any element did not converge");
   app->add_option("-o,--output", args->output, "Output file (default: standard output)");
   args->output_flags.add_to(*app);

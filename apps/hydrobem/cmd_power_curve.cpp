@@ -25,6 +25,7 @@ struct PowerCurveArgs {
   std::optional<double> rpm;
   ModelFlags model;
   InflowFlags inflow;
+  RotorFlags rotor_flags;
   OutputFlags output_flags;
 };
 
@@ -111,7 +112,7 @@ int run(const PowerCurveArgs& a) {
   if (a.resource) resource = parse_resource(*a.resource);
   BemOptions options = a.model.options();
   a.inflow.apply(options);
-  const LoadedRotor lr = load_rotor(a.blade);
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, *std::max_element(speeds.begin(), speeds.end()));
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
 
@@ -191,6 +192,7 @@ Command add_power_curve(CLI::App& root) {
   app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
+  args->rotor_flags.add_to(*app);
   app->add_option("-o,--output", args->output, "Output file (default: standard output)");
   args->output_flags.add_to(*app);
   app->footer("region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).");

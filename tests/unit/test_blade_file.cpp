@@ -305,9 +305,9 @@ TEST_CASE("blade file: elements", "[io][blade_file]") {
     const fs::path p = fresh_dir("elements-ok") / "blade.json";
     write_text(p, j.dump(2));
     const auto bf = hydrobem::io::read_blade_file(p.string());
-    REQUIRE(bf.blade.elements.has_value());
-    CHECK(bf.blade.elements->count == 30);
-    CHECK(bf.blade.elements->spacing == hydrobem::Spacing::cosine);
+    REQUIRE(bf.blade.elements.interpolated());
+    CHECK(bf.blade.elements.spec.count == 30);
+    CHECK(bf.blade.elements.spec.spacing == hydrobem::Spacing::cosine);
   }
 }
 
@@ -517,7 +517,7 @@ TEST_CASE("blade file: shipped files carry the values written in them", "[io][bl
     CHECK(b.airfoils.size() == 8);
     CHECK(bf.fluid.density == 1.225);
     CHECK(bf.fluid.kinematic_viscosity == 1.4792326530612245e-05);
-    CHECK_FALSE(b.elements.has_value());
+    CHECK(b.elements.source == hydrobem::Elements::Source::stations);
   }
   SECTION("rm1.json") {
     const auto bf = hydrobem::io::read_blade_file(source("blades/rm1.json").string());

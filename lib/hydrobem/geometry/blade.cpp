@@ -41,8 +41,8 @@ std::vector<Problem> validate(const Blade& b) {
   }
   if (b.rotational_correction == RotationalCorrection::du_selig && !(b.rotational_tsr > 0.0 && b.rotational_tsr < 100.0))
     bad("/rotational_correction/tsr", "must lie within (0, 100)", b.rotational_tsr);
-  if (b.elements) {
-    if (b.elements->count < 1 || b.elements->count > 10000) bad("/elements/count", "must lie within [1, 10000]", b.elements->count);
+  if (b.elements.interpolated()) {
+    if (b.elements.spec.count < 1 || b.elements.spec.count > 10000) bad("/elements/count", "must lie within [1, 10000]", b.elements.spec.count);
     if (b.stations.size() < 2 && !b.stations.empty())
       p.push_back({"/elements", "interpolated elements need at least 2 stations"});
   }

@@ -26,6 +26,24 @@ struct ElementSpec {
   Spacing spacing = Spacing::uniform;
 };
 
+// Which analysis elements a blade asks for: its stations, because the file says so ("elements":
+// "stations") or because it says nothing, or interpolated elements by a spec.
+struct Elements {
+  enum class Source { stations_by_default, stations, spec };
+  Source source = Source::stations_by_default;
+  ElementSpec spec;  // used when source == spec
+
+  Elements() = default;
+  Elements(ElementSpec s) : source(Source::spec), spec(s) {}  // NOLINT: implicit, `blade.elements = ElementSpec{...}`
+  static Elements stations() {
+    Elements e;
+    e.source = Source::stations;
+    return e;
+  }
+  bool interpolated() const { return source == Source::spec; }
+  bool stated() const { return source != Source::stations_by_default; }
+};
+
 struct Blade {
   int blades = 3;
   double tip_radius = 0.0;  // m
@@ -34,7 +52,7 @@ struct Blade {
   double tilt = 0.0;        // rad
   std::vector<Station> stations;
   std::vector<Polar> airfoils;
-  std::optional<ElementSpec> elements;  // none: the stations are the elements
+  Elements elements;  // default: the stations are the elements, unstated
   // 3-D rotational augmentation applied to every element's polars with its own r/R and c/r (model.md §2).
   RotationalCorrection rotational_correction = RotationalCorrection::none;
   double rotational_tsr = 7.0;  // λ of the Du–Selig correction

@@ -18,10 +18,10 @@ std::vector<double> column(const Blade& b, double Station::*field) {
   return v;
 }
 
-// Element centres of `count` annuli between hub and tip.
-std::vector<double> element_radii(const Blade& b, const ElementSpec& spec) {
+}  // namespace
+
+std::vector<double> element_radii(double h, double R, const ElementSpec& spec) {
   std::vector<double> r(spec.count);
-  const double h = b.hub_radius, R = b.tip_radius;
   for (int i = 0; i < spec.count; ++i) {
     const double u = (i + 0.5) / spec.count;  // annulus centre in [0, 1]
     const double s = spec.spacing == Spacing::uniform ? u : 0.5 * (1.0 - std::cos(pi * u));
@@ -29,8 +29,6 @@ std::vector<double> element_radii(const Blade& b, const ElementSpec& spec) {
   }
   return r;
 }
-
-}  // namespace
 
 double chord_at(const Blade& b, double r) {
   return interp_linear(column(b, &Station::r), column(b, &Station::chord), r);
@@ -68,13 +66,13 @@ Rotor make_rotor(const Blade& b, const ViternaOptions* viterna) {
     return extended(std::move(p));
   };
 
-  if (!b.elements) {
+  if (!b.elements.interpolated()) {
     for (const auto& s : b.stations)
       rotor.elements.push_back({s.r, s.chord, s.twist, ElementPolar::from(polar_at(s.airfoil, s.r, s.chord))});
     return rotor;
   }
   const auto rs = column(b, &Station::r), cs = column(b, &Station::chord), ts = column(b, &Station::twist);
-  for (double r : element_radii(b, *b.elements)) {
+  for (double r : element_radii(b.hub_radius, b.tip_radius, b.elements.spec)) {
     const Segment seg = locate(rs, r);
     const auto& s0 = b.stations[seg.i];
     const auto& s1 = b.stations[seg.i + 1];

@@ -35,6 +35,10 @@ Rotor make_rotor(const Blade& blade, const ViternaOptions* viterna = nullptr);
 // The extension options make_rotor uses by default: AR = R / c(0.75 R) (model.md §2).
 ViternaOptions default_extension(const Blade& blade);
 
+// Element radii of a spec: the centres of `count` annuli between hub h and tip R, uniform in r or
+// cosine-spaced (finer at both ends).
+std::vector<double> element_radii(double h, double R, const ElementSpec& spec);
+
 // Chord at radius r by linear interpolation of the stations (clamped at the ends).
 double chord_at(const Blade& blade, double r);
 

@@ -148,17 +148,25 @@ BladeFile read_blade_file(const std::string& path) {
     }
   }
 
+  // "elements": "stations" | {"count": N, "spacing": "uniform" | "cosine"} (model.md §2).
   if (const json* e = root.member("elements", false)) {
-    JsonObject eo(*e, "/elements", p);
-    ElementSpec spec;
-    spec.count = eo.integer("count", true).value_or(1);
-    if (const auto sp = eo.string("spacing", false)) {
-      if (*sp == "uniform") spec.spacing = Spacing::uniform;
-      else if (*sp == "cosine") spec.spacing = Spacing::cosine;
-      else p.add("/elements/spacing", "must be \"uniform\" or \"cosine\" (got \"" + *sp + "\")");
+    if (e->is_string()) {
+      if (e->get<std::string>() == "stations") b.elements = Elements::stations();
+      else p.add("/elements", "must be \"stations\" or an object {\"count\", \"spacing\"} (got \"" + e->get<std::string>() + "\")");
+    } else if (e->is_object()) {
+      JsonObject eo(*e, "/elements", p);
+      ElementSpec spec;
+      spec.count = eo.integer("count", true).value_or(1);
+      if (const auto sp = eo.string("spacing", false)) {
+        if (*sp == "uniform") spec.spacing = Spacing::uniform;
+        else if (*sp == "cosine") spec.spacing = Spacing::cosine;
+        else p.add("/elements/spacing", "must be \"uniform\" or \"cosine\" (got \"" + *sp + "\")");
+      }
+      eo.reject_unknown();
+      b.elements = spec;
+    } else {
+      p.add("/elements", "must be \"stations\" or an object {\"count\", \"spacing\"} (got " + e->dump() + ")");
     }
-    eo.reject_unknown();
-    b.elements = spec;
   }
   root.reject_unknown();
 
@@ -233,8 +241,10 @@ std::string blade_file_json(const BladeFile& bf) {
   if (b.rotational_correction != RotationalCorrection::none)
     j["rotational_correction"] = {{"method", b.rotational_correction == RotationalCorrection::snel ? "snel" : "du-selig"},
                                   {"tsr", b.rotational_tsr}};
-  if (b.elements)
-    j["elements"] = {{"count", b.elements->count}, {"spacing", b.elements->spacing == Spacing::uniform ? "uniform" : "cosine"}};
+  if (b.elements.interpolated())
+    j["elements"] = {{"count", b.elements.spec.count}, {"spacing", b.elements.spec.spacing == Spacing::uniform ? "uniform" : "cosine"}};
+  else if (b.elements.source == Elements::Source::stations)
+    j["elements"] = "stations";
   return j.dump(2) + "\n";
 }
 
