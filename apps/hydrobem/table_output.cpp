@@ -67,6 +67,7 @@ constexpr const char* gap = "  ";
 std::string table_number(double v, int digits) {
   char buf[48];
   if (v == 0.0) return "0";  // no "-0"
+  if (!std::isfinite(v)) return v > 0.0 ? "inf" : "-inf";
   const int e = static_cast<int>(std::floor(std::log10(std::fabs(v))));
   if (e < -4 || e >= digits + 2) {
     std::snprintf(buf, sizeof buf, "%.*e", digits - 1, v);
