@@ -61,6 +61,13 @@ struct Grid {
     i.s = k;
     return i;
   }
+  // True when point k is the next value along the innermost dimension that varies (not the first of a row):
+  // only then is point k − 1 a neighbour whose solution is a good start.
+  bool follows_previous(std::size_t k) const {
+    for (std::size_t n : {tilt.size(), yaw.size(), pitch.size(), x.size(), speed.size()})
+      if (n > 1) return k % n != 0;
+    return false;
+  }
 };
 
 int run(const CurveArgs& a) {
@@ -97,7 +104,7 @@ int run(const CurveArgs& a) {
   out.write(writer.header());
   Progress progress("curve", total, a.progress);
   // Rows are solved and formatted in parallel, then written in grid order.
-  constexpr std::size_t chunk = 4096;
+  constexpr std::size_t chunk = 4096, warm_block = 64;  // chunks are whole blocks
   std::vector<std::string> rows(std::min(chunk, total));
   std::vector<char> row_converged(rows.size()), row_margin(rows.size());
   std::string text;
@@ -105,12 +112,18 @@ int run(const CurveArgs& a) {
   for (std::size_t start = 0; start < total; start += chunk) {
     const std::size_t n = std::min(chunk, total - start);
     std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic, 8)
-    for (std::size_t i = 0; i < n; ++i) {
-      try {
+    // Each point's solve starts from the previous point's (the next TSR, pitch or yaw is a close guess),
+    // but only inside fixed blocks of the grid and along one row: a result depends on its place in the
+    // grid alone, never on the threads.
+    const std::size_t blocks = (n + warm_block - 1) / warm_block;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      WarmStart warm;
+      for (std::size_t i = b * warm_block; i < std::min(n, (b + 1) * warm_block); ++i) try {
         const Grid::Index idx = g.at(start + i);
+        if (!g.follows_previous(start + i)) warm.positions.clear();
         const OperatingPoint op = point(idx);
-        const RotorPerformance r = solve(rotor, env, op, options);
+        const RotorPerformance r = solve(rotor, env, op, options, &warm);
         const double x = g.x[idx.x];  // the grid values are echoed exactly
         const bool has_margin = !std::isnan(r.min_cavitation_margin);
         const double cells[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "hydrobem/core/brent.hpp"
 #include "hydrobem/core/constants.hpp"
@@ -39,7 +40,8 @@ ElementState state_from(const BladeSection& s, LocalInflow v, const Induction& i
   const double wx = v.vx * (1.0 - in.a), wy = v.vy * (1.0 + in.ap);
   st.inflow_speed = std::sqrt(wx * wx + wy * wy);
   const double q = 0.5 * fluid.density * st.inflow_speed * st.inflow_speed * s.chord;
-  const double sp = std::sin(in.phi), cp = std::cos(in.phi);
+  const bool trig = !std::isnan(in.sin_phi);  // the residual's own sin φ and cos φ
+  const double sp = trig ? in.sin_phi : std::sin(in.phi), cp = trig ? in.cos_phi : std::cos(in.phi);
   st.normal_force = (in.cl * cp + in.cd * sp) * q;
   st.tangential_force = (in.cl * sp - in.cd * cp) * q;
   st.status = status;
@@ -60,7 +62,7 @@ Induction geometric(const BladeSection& s, LocalInflow v, double re, double F) {
 class Residual {
  public:
   Residual(const BladeSection& s, LocalInflow v, double re, const BemOptions& o)
-      : s_(s), o_(o), re_(re), inv_lambda_r_(v.vx / v.vy),
+      : s_(s), o_(o), rows_(s.polar->rows(re)), inv_lambda_r_(v.vx / v.vy),
         sigma_p_(s.blades * s.chord / (2.0 * pi * s.r)),
         tip_x_(o.tip_loss ? s.blades * (s.tip_radius - s.r) / (2.0 * s.r) : -1.0),
         hub_x_(o.hub_loss && s.hub_radius > 0.0 ? s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) : -1.0) {}
@@ -69,8 +71,10 @@ class Residual {
     Induction in;
     in.phi = phi;
     in.alpha = phi - s_.theta;
-    s_.polar->lift_drag(in.alpha, re_, in.cl, in.cd, hint_);
+    s_.polar->lift_drag(in.alpha, rows_, in.cl, in.cd, hint_);
     const double sp = std::sin(phi), cp = std::cos(phi);
+    in.sin_phi = sp;
+    in.cos_phi = cp;
     const double cd_i = o_.drag_in_induction ? in.cd : 0.0;
     const double cn = in.cl * cp + cd_i * sp, ct = in.cl * sp - cd_i * cp;
     const double inv_sp = 1.0 / std::fabs(sp);
@@ -94,7 +98,8 @@ class Residual {
  private:
   const BladeSection& s_;
   const BemOptions& o_;
-  double re_, inv_lambda_r_, sigma_p_, tip_x_, hub_x_;
+  ElementPolar::ReRows rows_;  // the Re rows of the polar, located once
+  double inv_lambda_r_, sigma_p_, tip_x_, hub_x_;
   mutable std::size_t hint_ = 0;  // α segment of the last lookup
 };
 
@@ -135,7 +140,7 @@ Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, 
 }
 
 ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
-                           double phi_guess) {
+                           PhiGuess guess) {
   const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
   if (v.vx < 0.0)  // flow from behind the rotor: not handled by this solver
     return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::reverse_flow);
@@ -157,22 +162,43 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
   }
 
   const Residual residual(s, v, re, o);
-  const auto R = [&](double phi) { return residual(phi).residual; };
+  // The last few evaluations are kept: Brent's answer is always one of them, so the state at the root
+  // needs no evaluation of its own.
+  Induction recent[3];
+  int next = 0;
+  for (auto& in : recent) in.phi = std::nan("");
+  const auto R = [&](double phi) {
+    recent[next] = residual(phi);
+    const double value = recent[next].residual;
+    next = (next + 1) % 3;
+    return value;
+  };
   const auto solved = [&](double lo, double hi, double flo, double fhi) {
     const RootResult root = brent(R, lo, hi, flo, fhi, o.phi_tolerance);
-    return state_from(s, v, residual(root.x), re, fluid, root.converged ? ElementStatus::converged : ElementStatus::no_bracket);
+    const ElementStatus status = root.converged ? ElementStatus::converged : ElementStatus::no_bracket;
+    for (const auto& in : recent)
+      if (in.phi == root.x) return state_from(s, v, in, re, fluid, status);
+    return state_from(s, v, residual(root.x), re, fluid, status);
   };
   const auto brackets_root = [](double fa, double fb) { return (fa > 0.0) != (fb > 0.0) || fa == 0.0 || fb == 0.0; };
   constexpr double eps = 1e-6;
 
   // A narrow bracket around a guess inside the momentum region saves most evaluations; any root found
   // there is one Ning's first bracket admits. R rises through its root there (R(0⁺) < 0 < R(π/2)), so
-  // a bracket lying on one side of the root is moved toward it, reusing the evaluated end.
-  if (v.vy > 0.0 && phi_guess > eps && phi_guess < 0.5 * pi) {
-    double d = 0.02 * phi_guess + 1e-4;
-    double lo = std::max(eps, phi_guess - d), hi = std::min(0.5 * pi, phi_guess + d);
-    double flo = R(lo), fhi = R(hi);
-    for (int step = 0; step < 3 && !brackets_root(flo, fhi); ++step) {
+  // a bracket lying on one side of the root is moved toward it, reusing the evaluated end. `from_guess`:
+  // the guess is itself one end (a close warm guess), the residual there saying on which side to look.
+  const auto in_momentum_region = [&](double g) { return v.vy > 0.0 && g > eps && g < 0.5 * pi; };
+  const auto near = [&](double g, double d, bool from_guess, int expansions) -> std::optional<ElementState> {
+    double lo, hi, flo, fhi;
+    if (!from_guess) {
+      lo = std::max(eps, g - d), hi = std::min(0.5 * pi, g + d);
+      flo = R(lo), fhi = R(hi);
+    } else if (const double fg = R(g); fg > 0.0) {
+      hi = g, fhi = fg, lo = std::max(eps, g - d), flo = R(lo);
+    } else {
+      lo = g, flo = fg, hi = std::min(0.5 * pi, g + d), fhi = R(hi);
+    }
+    for (int step = 0; step < expansions && !brackets_root(flo, fhi); ++step) {
       d *= 4.0;
       if (flo > 0.0) {  // the root lies below
         if (lo == eps) break;
@@ -183,7 +209,17 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
       }
     }
     if (brackets_root(flo, fhi)) return solved(lo, hi, flo, fhi);
+    return std::nullopt;
+  };
+  const double g = guess.neighbour, d = 0.02 * g + 1e-4;
+  // A warm start may only reach the root the neighbour's guess would have reached: one inside that
+  // guess's first bracket (where R has several roots, the continued branch could differ). Else cold.
+  if (in_momentum_region(g) && in_momentum_region(guess.warm)) {
+    const auto st = near(guess.warm, guess.warm_spread, true, 6);
+    if (st && st->status == ElementStatus::converged && std::fabs(st->phi - g) <= d) return *st;
   }
+  if (in_momentum_region(g))
+    if (const auto st = near(g, d, false, 3)) return *st;
 
   // In-plane flow faster than the blade (vy < 0, yawed flow at low speed): the geometric inflow angle
   // lies in (π/2, π), but the wake-rotation term can put the root just below π/2 (a' < −1), and near

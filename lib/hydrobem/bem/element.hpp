@@ -4,6 +4,7 @@
 // and design (§9) models call these with their own local velocities.
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "hydrobem/bem/options.hpp"
 #include "hydrobem/geometry/rotor.hpp"
@@ -36,6 +37,7 @@ struct Induction {
   double k = 0.0, kp = 0.0; // model.md §3
   double a = 0.0, ap = 0.0;
   double residual = 0.0;
+  double sin_phi = std::nan(""), cos_phi = std::nan("");  // NaN where φ was not evaluated by the residual
 };
 
 enum class ElementStatus {
@@ -66,14 +68,51 @@ double axial_induction(double k, double F, const BemOptions& o);
 // Ning's residual and the induction at a trial φ (model.md §3), polar looked up at Reynolds number re.
 Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o);
 
+// Where an element solve starts (rad). `neighbour`: φ from the inner neighbour's solution, whose first
+// bracket spans ±(2 % + 1e-4); `warm`: φ from the same element at the previous, nearby operating point,
+// first bracket ±warm_spread, accepted only when it lands inside the neighbour's first bracket. A guess
+// only changes where the search starts; Ning's brackets remain the fallback (model.md §3).
+struct PhiGuess {
+  double neighbour = std::nan("");
+  double warm = std::nan(""), warm_spread = std::nan("");
+};
+
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
 // is based on the undisturbed relative speed √(vx² + vy²), as CCBlade does by default.
-// phi_guess (rad, optional) first tries a narrow bracket around it; Ning's brackets remain the fallback.
 ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
-                           double phi_guess = std::nan(""));
+                           PhiGuess guess = {});
 
 // A guess of φ for an element from its neighbour's solved induction (for solve_element).
 double phi_guess_from(const ElementState& neighbour, LocalInflow v);
+
+// Starting guesses for the elements of one blade position, solved in order from the root: the inner
+// neighbour's solution at this point and, if `warm` is given, the same element's induction at the
+// previous, nearby operating point, with a first bracket twice as wide as the last element's warm guess
+// was off.
+class StartingGuesses {
+ public:
+  explicit StartingGuesses(const std::vector<ElementState>* warm) : warm_(warm) {}
+  // Before solving element i; `solved` holds this point's states of the elements before i.
+  PhiGuess operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v) {
+    last_ = {};
+    if (i > 0) last_.neighbour = phi_guess_from(solved[i - 1], v);
+    if (warm_) {
+      last_.warm = phi_guess_from((*warm_)[i], v);
+      last_.warm_spread = std::isnan(last_error_) ? 1e-3 * std::fabs(last_.warm) + 1e-6 : 2.0 * last_error_ + 1e-9;
+    }
+    return last_;
+  }
+  // After solving the element the last guess was for.
+  void record(const ElementState& state) {
+    const bool warm_guess = !std::isnan(last_.warm) && state.status == ElementStatus::converged;
+    last_error_ = warm_guess ? std::fabs(state.phi - last_.warm) : std::nan("");
+  }
+
+ private:
+  const std::vector<ElementState>* warm_;
+  PhiGuess last_;
+  double last_error_ = std::nan("");
+};
 
 // Loads from given induction factors (no solve): the skewed-wake correction (§6) and tests use this.
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid);

@@ -54,17 +54,21 @@ void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double
 }  // namespace
 
 std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                            const BemOptions& options, double psi) {
+                                            const BemOptions& options, double psi, std::vector<ElementState>* warm) {
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
   const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
-  std::vector<ElementState> out(rotor.elements.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
+  const std::size_t n = rotor.elements.size();
+  std::vector<ElementState> out(n);
+  StartingGuesses guess(warm && warm->size() == n ? warm : nullptr);
+  if (warm) warm->resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const ElementFrame f = element_frame(rotor.elements[i].r, psi, rotor.precone, axes);
     const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
     const BladeSection s = section(rotor, i, op.pitch);
-    const double guess = i > 0 ? phi_guess_from(out[i - 1], v) : std::nan("");
-    out[i] = solve_element(s, v, env.fluid, options, guess);
+        out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
+    guess.record(out[i]);
+    if (warm) (*warm)[i] = out[i];
     if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, out[i]);
   }
   return out;
@@ -90,8 +94,9 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
 }
 
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                const BemOptions& options) {
+                                const BemOptions& options, WarmStart* warm) {
   const int n = std::max(1, options.azimuths);
+  if (warm) warm->positions.resize(static_cast<std::size_t>(n));
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double cone = std::cos(rotor.precone), sl = std::sin(rotor.precone);
   RotorPerformance p;
@@ -99,7 +104,7 @@ RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, cons
   double margin = std::numeric_limits<double>::infinity();
   for (int j = 0; j < n; ++j) {
     const double psi = 2.0 * pi * j / n;
-    const auto el = solve_elements_at(rotor, env, op, options, psi);
+    const auto el = solve_elements_at(rotor, env, op, options, psi, warm ? &warm->positions[j] : nullptr);
     const ElementFrame f = element_frame(1.0, psi, rotor.precone, axes);  // unit vectors only
     const auto integral = [&](auto&& g) { return span_integral(rotor, [&](std::size_t i) { return g(i, el[i]); }); };
     // One blade at ψ: F = ∫(p_n n + p_t e_t) dr, M = ∫ r b × (p_n n + p_t e_t) dr (model.md §7 item 7).

@@ -37,12 +37,16 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
                              const std::vector<ElementState>& elements, double psi, double safety_factor);
 
 // Mean rotor loads over options.azimuths blade positions (model.md §6).
+// `warm` (optional, in/out): see solve() in solve.hpp.
 struct RotorPerformance;
+struct WarmStart;
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                const BemOptions& options);
+                                const BemOptions& options, WarmStart* warm = nullptr);
 
-// Element states of blade position ψ (rad), skew correction applied.
+// Element states of blade position ψ (rad), skew correction applied. `warm` (optional, in/out): the
+// uncorrected states of a nearby operating point at this position, replaced by this point's.
 std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                            const BemOptions& options, double psi);
+                                            const BemOptions& options, double psi,
+                                            std::vector<ElementState>* warm = nullptr);
 
 }  // namespace hydrobem

@@ -15,13 +15,16 @@ LocalInflow axial_inflow(const Rotor& rotor, std::size_t i, const OperatingPoint
 }
 
 std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
-                                         const BemOptions& options) {
-  std::vector<ElementState> out(rotor.elements.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
+                                         const BemOptions& options, std::vector<ElementState>* warm) {
+  const std::size_t n = rotor.elements.size();
+  std::vector<ElementState> out(n);
+  StartingGuesses guess(warm && warm->size() == n ? warm : nullptr);
+  for (std::size_t i = 0; i < n; ++i) {
     const LocalInflow v = axial_inflow(rotor, i, op);
-    const double guess = i > 0 ? phi_guess_from(out[i - 1], v) : std::nan("");
-    out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess);
+    out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess(out, i, v));
+    guess.record(out[i]);
   }
+  if (warm) *warm = out;
   return out;
 }
 
@@ -54,9 +57,15 @@ bool is_axial(const Environment& env, const OperatingPoint& op) {
   return op.yaw == 0.0 && op.tilt == 0.0 && env.profile.is_uniform();
 }
 
-RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options) {
-  if (!is_axial(env, op)) return solve_off_axis(rotor, env, op, options);
-  const auto el = solve_elements(rotor, env.fluid, op, options);
+RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
+                       WarmStart* warm) {
+  if (!is_axial(env, op)) return solve_off_axis(rotor, env, op, options, warm);
+  std::vector<ElementState>* slot = nullptr;
+  if (warm) {
+    warm->positions.resize(1);
+    slot = &warm->positions[0];
+  }
+  const auto el = solve_elements(rotor, env.fluid, op, options, slot);
   RotorPerformance p = integrate(rotor, env.fluid, op, el);
   // Every blade position is alike: the critical one for cavitation is the shallowest, blade up (§5).
   p.min_cavitation_margin = min_cavitation_margin(rotor, env, op, el, 0.0, options.cavitation_safety_factor);

@@ -32,9 +32,18 @@ struct RotorPerformance {
   bool converged() const { return unconverged_elements == 0; }
 };
 
-// Element states of an axial operating point, in element order.
+// Element states of an axial operating point, in element order. `warm` (optional, in/out): the states a
+// nearby operating point left there (the previous point of a grid); each element's solve starts from its
+// induction, and the new states replace them. A warm start changes where the root search begins, never
+// which root is accepted (model.md §3).
 std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
-                                         const BemOptions& options);
+                                         const BemOptions& options, std::vector<ElementState>* warm = nullptr);
+
+// The element states of the previous, nearby operating point at each blade position (one for axial
+// uniform flow, options.azimuths otherwise), before any skew correction. Empty: a cold start.
+struct WarmStart {
+  std::vector<std::vector<ElementState>> positions;
+};
 
 // Thrust, torque, power and coefficients from element states (any solver's).
 RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
@@ -44,11 +53,15 @@ RotorPerformance integrate(const Rotor& rotor, const Fluid& fluid, const Operati
 bool is_axial(const Environment& env, const OperatingPoint& op);
 
 // The rotor's performance: axial uniform flow by §3 directly, anything else by §6.
-RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options);
+// `warm` (optional): start from the previous point's states and leave this point's there, so that a sweep
+// solved point after point in a fixed order costs fewer residual evaluations (results agree with a cold
+// solve to the root tolerance).
+RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
+                       WarmStart* warm = nullptr);
 
 inline RotorPerformance solve(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
-                              const BemOptions& options) {
-  return solve(rotor, Environment{fluid, {}, {}}, op, options);
+                              const BemOptions& options, WarmStart* warm = nullptr) {
+  return solve(rotor, Environment{fluid, {}, {}}, op, options, warm);
 }
 
 // Fills tsr, cp, ct, cq and power from thrust and torque (model.md §1).

@@ -13,6 +13,8 @@ struct RootResult {
 };
 
 // f(a) and f(b) must have opposite signs (or one be zero). Template so the hot path inlines f.
+// Ends when the bracket is narrower than xtol, or when the iteration converges superlinearly and the next
+// secant step is below a quarter of it (the root is then known far better than xtol).
 template <class F>
 RootResult brent(F&& f, double a, double b, double fa, double fb, double xtol = 1e-13, int max_iter = 100) {
   RootResult out;
@@ -62,6 +64,9 @@ RootResult brent(F&& f, double a, double b, double fa, double fb, double xtol = 
     fa = fb;
     b += (std::fabs(d) > tol) ? d : (m > 0.0 ? tol : -tol);
     fb = f(b);
+    // Converging superlinearly (the last step was small) and the next secant step would be far below the
+    // tolerance: b is the root to well within xtol, and the step that only shrinks the bracket is saved.
+    if (fb != fa && std::fabs(b - a) < 1e-6 && std::fabs(fb * (b - a) / (fb - fa)) < 0.25 * tol) return {b, fb, it + 1, true};
   }
   out = {b, fb, max_iter, false};
   return out;

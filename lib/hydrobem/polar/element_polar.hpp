@@ -36,9 +36,21 @@ class ElementPolar {
     if (!cp_min_.empty()) c.cp_min = s.eval(cp_min_);
     return c;
   }
+  // The two Re rows and their weight for one Reynolds number, located once per element solve.
+  struct ReRows {
+    std::size_t row0 = 0, row1 = 0;
+    double t = 0.0;
+  };
+  ReRows rows(double re) const {
+    if (re_.size() < 2) return {};
+    const Segment sr = locate(re_, re);
+    return {sr.i * alpha_.size(), (sr.i + 1) * alpha_.size(), sr.t};
+  }
   // The hot path of the BEM residual: cl and cd only; `hint` carries the α segment between calls.
-  void lift_drag(double alpha, double re, double& cl, double& cd, std::size_t& hint) const {
-    const Stencil s = stencil(alpha, re, hint);
+  void lift_drag(double alpha, const ReRows& r, double& cl, double& cd, std::size_t& hint) const {
+    if (alpha < -pi || alpha >= pi) alpha = std::remainder(alpha, 2.0 * pi);
+    const Segment sa = locate(alpha_, alpha, hint);
+    const Stencil s{r.row0 + sa.i, r.row1 + sa.i, sa.t, r.t};
     cl = s.eval(cl_);
     cd = s.eval(cd_);
   }
