@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -423,4 +424,59 @@ TEST_CASE("cli: import aerodyn of the RM1 blade reproduces blades/rm1.json", "[c
     CHECK(std::fabs(x - y) <= 1e-12 * std::fabs(y));
   }
   CHECK(ca.at("cp")[0] > 0.3);  // a working rotor at its design TSR, not a trivially equal zero
+}
+
+// ---------------------------------------------------------------------------------------------
+// Physical ranges (README, "Ranges")
+
+TEST_CASE("cli: a chord or a density of 1e308 in rm1.json exits 2 naming the file, pointer and rule", "[cli][errors][ranges]") {
+  // Found by mutating blades/rm1.json: such values passed validation and ended in "internal error:
+  // non-finite result" with exit code 1.
+  const std::string dir = temp_dir("err-ranges");
+  const auto run = [&](const std::string& name, const std::function<void(nlohmann::json&)>& mutate) {
+    auto j = hydrobem::test::shipped_blade_json("rm1.json");
+    mutate(j);
+    write_text(dir + "/" + name, j.dump(2));
+    const auto r = run_cli("curve " + q(dir + "/" + name) + " --speed 2 --tsr 6");
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, !Contains("internal error"));
+    return r.err;
+  };
+  const std::string chord = run("chord.json", [](auto& j) { j["stations"][3]["chord_m"] = 1e308; });
+  CHECK_THAT(chord, Contains(dir + "/chord.json: /stations/3/chord_m: must be <= tip_radius_m = 10 (a chord against "
+                                   "the rotor's size) (got 1e+308)"));
+  const std::string density = run("density.json", [](auto& j) { j["fluid"]["density_kgpm3"] = 1e308; });
+  CHECK_THAT(density, Contains(dir + "/density.json: /fluid/density_kgpm3: must lie within [0.1, 3000] (got 1e+308)"));
+  const std::string both = run("both.json", [](auto& j) {
+    j["stations"][3]["chord_m"] = 1e308;
+    j["fluid"]["density_kgpm3"] = 1e308;
+    j["rotor"]["hub_depth_m"] = 1e308;
+  });
+  CHECK_THAT(both, Contains("/stations/3/chord_m") && Contains("/fluid/density_kgpm3") && Contains("/rotor/hub_depth_m"));
+  CHECK(std::count(both.begin(), both.end(), '\n') == 3);  // every problem at once, one line each
+}
+
+TEST_CASE("cli: current-profile and resource tables out of range exit 2 naming the line", "[cli][errors][ranges]") {
+  const std::string dir = temp_dir("err-ranges-tables");
+  write_text(dir + "/shear.csv", "z_m,speed_mps\n0,0\n20,1e308\n-5,1\n");
+  const auto s = run_cli("curve " + q(rm1) + " --speed 2 --tsr 6 --shear table:" + q(dir + "/shear.csv"));
+  INFO(s.err);
+  CHECK(s.exit_code == 2);
+  CHECK_THAT(s.err, Contains("shear.csv: line 3: speed_mps must be <= 100 (got 1e+308)"));
+  CHECK_THAT(s.err, Contains("shear.csv: line 4: z_m must lie within [0, 11000] m above the seabed (got -5)"));
+
+  write_text(dir + "/resource.csv", "speed_mps,probability\n1,0.5\n2,1e308\n300,0.1\n");
+  const auto p = run_cli("power-curve " + q(rm1) + " --speeds 0:3:0.5 --rated-power 500e3 --resource " +
+                         q(dir + "/resource.csv"));
+  INFO(p.err);
+  CHECK(p.exit_code == 2);
+  CHECK_THAT(p.err, Contains("resource.csv: line 3: probability must be <= 1 (a fraction, not a percentage) (got 1e+308)"));
+  CHECK_THAT(p.err, Contains("resource.csv: line 4: speed_mps must be <= 100 (got 300)"));
+
+  write_text(dir + "/hours.csv", "speed_mps,hours\n1,4000\n2,1e7\n");
+  const auto h = run_cli("power-curve " + q(rm1) + " --speeds 0:3:0.5 --rated-power 500e3 --resource " + q(dir + "/hours.csv"));
+  CHECK(h.exit_code == 2);
+  CHECK_THAT(h.err, Contains("hours.csv: line 3: hours must be <= 1000000 (got 10000000)"));
 }

@@ -194,6 +194,8 @@ TEST_CASE("polar xfoil: bad input exits 2 naming the option or the file, and wri
   expect("--naca 4415 --re 1e6 --jobs 0", "--jobs");
   write_text(d + "/garbage.dat", "my airfoil\n0 0\nthis is not a coordinate\n1 2 3\n");
   expect("--coords '" + d + "/garbage.dat' --re 1e6", "garbage.dat: line 3");
+  write_text(d + "/huge.dat", "my airfoil\n1 0\n0.5 1e308\n0 0\n");
+  expect("--coords '" + d + "/huge.dat' --re 1e6", "huge.dat: line 3: x and y must lie within [-1000, 1000] (got 0.5 1e+308)");
   write_text(d + "/flat.dat", "flat plate\n1 0\n0.8 0\n0.6 0\n0.4 0\n0.2 0\n0 0\n0.2 0\n0.4 0\n0.6 0\n0.8 0\n1 0\n");
   expect("--coords '" + d + "/flat.dat' --re 1e6", "flat.dat");
 }

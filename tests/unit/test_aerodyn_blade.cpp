@@ -175,3 +175,13 @@ TEST_CASE("aerodyn blade: a missing file is an input error naming it", "[io][aer
   REQUIRE(o.threw);
   CHECK_THAT(o.what, Contains("no_such_blade.dat") && Contains("cannot open"));
 }
+
+TEST_CASE("aerodyn blade: span, chord and twist beyond their physical range name the line and the value", "[io][aerodyn][ranges]") {
+  std::string row = replaced(node7, "1.704", "1e308");  // BlChord
+  row = replaced(row, "12.86", "400.0");               // BlTwist
+  const fs::path p = write_temp("ranges", replaced(slurp(rm1()), node7, row));
+  const auto o = try_read(p);
+  CHECK_PROBLEM(p, o, "line 13", "BlChord (m) must lie within (0, 500] (got 1e+308)");
+  CHECK_PROBLEM(p, o, "line 13", "BlTwist (deg) must lie within [-180, 180] (got 400)");
+  CHECK(o.problems.size() == 2);
+}

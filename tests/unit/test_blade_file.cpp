@@ -316,14 +316,14 @@ TEST_CASE("blade file: fluid properties", "[io][blade_file]") {
     json j = nrel();
     j["fluid"]["density_kgpm3"] = -1.0;
     const auto [path, o] = load_json("density-negative", j);
-    CHECK_PROBLEM(path, o, "/fluid/density_kgpm3", "must be > 0");
+    CHECK_PROBLEM(path, o, "/fluid/density_kgpm3", "must lie within [0.1, 3000] (got -1)");
     CHECK(o.problems.size() == 1);
   }
   SECTION("zero viscosity") {
     json j = nrel();
     j["fluid"]["kinematic_viscosity_m2ps"] = 0;
     const auto [path, o] = load_json("viscosity-zero", j);
-    CHECK_PROBLEM(path, o, "/fluid/kinematic_viscosity_m2ps", "must be > 0");
+    CHECK_PROBLEM(path, o, "/fluid/kinematic_viscosity_m2ps", "must lie within [1e-08, 0.01] (got 0)");
   }
 }
 
@@ -562,4 +562,56 @@ TEST_CASE("blade file: blade_file_json writes a file that reads back identically
   }
   CHECK(b.site.hub_depth == a.site.hub_depth);
   CHECK(b.fluid.density == a.fluid.density);
+}
+
+TEST_CASE("blade file: every number has a physical range, reported with the value", "[io][blade_file][ranges]") {
+  struct Case {
+    const char* name;
+    std::vector<std::string> keys;  // path to the field
+    json value;
+    const char* where;
+    const char* rule;
+  };
+  const Case cases[] = {
+      {"tip-huge", {"rotor", "tip_radius_m"}, 1e308, "/rotor/tip_radius_m", "must lie within (0, 500] m (got 1e+308)"},
+      {"hub-huge", {"rotor", "hub_radius_m"}, 1e308, "/rotor/hub_radius_m", "must lie within [0, 500) m (got 1e+308)"},
+      {"blades-many", {"rotor", "blades"}, 1000, "/rotor/blades", "must be <= 100 (got 1000)"},
+      {"density-huge", {"fluid", "density_kgpm3"}, 1e308, "/fluid/density_kgpm3", "must lie within [0.1, 3000] (got 1e+308)"},
+      {"density-vacuum", {"fluid", "density_kgpm3"}, 0.01, "/fluid/density_kgpm3", "must lie within [0.1, 3000] (got 0.01)"},
+      {"viscosity-huge", {"fluid", "kinematic_viscosity_m2ps"}, 1.0, "/fluid/kinematic_viscosity_m2ps", "must lie within [1e-08, 0.01] (got 1)"},
+      {"vapour-huge", {"fluid", "vapor_pressure_Pa"}, 1e308, "/fluid/vapor_pressure_Pa", "must lie within [0, 1000000] (got 1e+308)"},
+      {"atm-huge", {"fluid", "atmospheric_pressure_Pa"}, 1e8, "/fluid/atmospheric_pressure_Pa", "must lie within [0, 10000000] (got 100000000)"},
+      {"gravity-zero", {"fluid", "gravity_mps2"}, 0.0, "/fluid/gravity_mps2", "must lie within (0, 100] (got 0)"},
+      {"hub-depth-huge", {"rotor", "hub_depth_m"}, 1e308, "/rotor/hub_depth_m", "must be <= 11000 m, the deepest ocean (got 1e+308)"},
+  };
+  SECTION("each field beyond its range") {
+    for (const auto& c : cases) {
+      INFO(c.name);
+      json j = nrel();
+      j[c.keys[0]][c.keys[1]] = c.value;
+      const auto [path, o] = load_json(c.name, j);
+      CHECK_PROBLEM(path, o, c.where, c.rule);
+      CHECK(o.problems.size() == 1);
+    }
+  }
+  SECTION("a chord longer than the rotor's radius, and a twist beyond a half turn") {
+    json j = nrel();
+    j["stations"][4]["chord_m"] = 63.5;  // NREL 5-MW: tip radius 63
+    j["stations"][6]["twist_deg"] = 400.0;
+    const auto [path, o] = load_json("chord-twist", j);
+    CHECK_PROBLEM(path, o, "/stations/4/chord_m", "must be <= tip_radius_m = 63 (a chord against the rotor's size) (got 63.5)");
+    CHECK_PROBLEM(path, o, "/stations/6/twist_deg", "must lie within [-180, 180] (got 400)");
+    CHECK(o.problems.size() == 2);
+  }
+  SECTION("the limits themselves are accepted") {
+    json j = nrel();
+    j["fluid"] = {{"density_kgpm3", 3000}, {"kinematic_viscosity_m2ps", 1e-8}, {"vapor_pressure_Pa", 0},
+                  {"atmospheric_pressure_Pa", 1e7}, {"gravity_mps2", 100}};
+    j["rotor"]["hub_depth_m"] = 10999;
+    j["rotor"]["water_depth_m"] = 11000;
+    j["stations"][0]["twist_deg"] = -180;
+    const fs::path p = fresh_dir("limits-ok") / "blade.json";
+    write_text(p, j.dump(2));
+    CHECK_NOTHROW(hydrobem::io::read_blade_file(p.string()));
+  }
 }

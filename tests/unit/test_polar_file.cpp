@@ -483,3 +483,35 @@ TEST_CASE("polar: a well-formed CSV is the control for the malformed ones", "[io
   CHECK(polar.tables[0].cl[3] == 1.0);
   CHECK(polar.name == "foil");
 }
+
+TEST_CASE("polar: values beyond their physical range name the line, the column and the value", "[io][polar][ranges]") {
+  SECTION("CSV: cl, cd, cm and cp_min, all reported together") {
+    const fs::path p = write_temp("ranges-csv", "foil.csv",
+                                  "alpha_deg,cl,cd,cm,cp_min\n-180,0,0.01,0,-1\n-10,1e308,0.02,0,-1\n0,0.2,50,0,-1\n"
+                                  "10,1.0,0.02,-11,-1\n20,1.0,0.1,0,1.5\n180,0,0.01,0,-1\n");
+    const auto o = try_read(p);
+    CHECK_PROBLEM(p, o, "line 3, column cl", "must lie within [-10, 10] (got 1e+308)");
+    CHECK_PROBLEM(p, o, "line 4, column cd", "must lie within [0, 10] (got 50)");
+    CHECK_PROBLEM(p, o, "line 5, column cm", "must lie within [-10, 10] (got -11)");
+    CHECK_PROBLEM(p, o, "line 6, column cp_min", "must lie within [-1000, 1] (got 1.5)");  // above stagnation
+    CHECK(o.problems.size() == 4);
+  }
+  SECTION("JSON: a Reynolds number beyond 1e10 and a cp_min far below any real one") {
+    nlohmann::json j = {{"schema_version", 1},
+                        {"tables", {{{"re", 1e12}, {"alpha_deg", {-180, 0, 180}}, {"cl", {0, 0.2, 0}},
+                                     {"cd", {0.01, 0.01, 0.01}}, {"cp_min", {-1, -2000, nullptr}}}}}};
+    const fs::path p = write_temp("ranges-json", "foil.json", j.dump());
+    const auto o = try_read(p);
+    CHECK_PROBLEM(p, o, "/tables/0/re", "must be <= 1e10 (got 1e+12)");
+    CHECK_PROBLEM(p, o, "/tables/0/cp_min/1", "must lie within [-1000, 1] (got -2000)");
+    CHECK(o.problems.size() == 2);  // null: unavailable, not out of range
+  }
+  SECTION("AeroDyn: the shipped RM1 file with one cl of 1e308") {
+    // Line 22 is table 1's first row, -180 deg (Alpha Cl Cd Cpmin).
+    const std::string text = replaced(slurp(source("blades/rm1/airfoils/NACA6_0240.dat")), "-180\t  0.0000", "-180\t  1e308");
+    const fs::path p = write_temp("ranges-aerodyn", "foil.dat", text);
+    const auto o = try_read(p);
+    CHECK_PROBLEM(p, o, "line 22 (table 1), cl", "must lie within [-10, 10] (got 1e+308)");
+    CHECK(o.problems.size() == 1);
+  }
+}

@@ -1,10 +1,22 @@
 #include "hydrobem/io/aerodyn_blade.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/text.hpp"
 
 namespace hydrobem::io {
+
+namespace {
+std::string fmt(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.10g", v);
+  return s;
+}
+}  // namespace
 
 std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
@@ -15,8 +27,8 @@ std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
     const auto t = tokens(lines[li]);
     if (t.size() >= 2 && lower(t[1]) == "numblnds") {
       const auto v = parse_number(t[0]);
-      if (!v || *v < 1 || *v != static_cast<int>(*v))
-        throw InputError(path, "line " + std::to_string(li + 1), "NumBlNds must be an integer >= 1");
+      if (!v || !(*v >= 1 && *v <= 100000) || *v != std::floor(*v))
+        throw InputError(path, "line " + std::to_string(li + 1), "NumBlNds must be an integer >= 1 (and at most 100000)");
       n = static_cast<int>(*v);
       ++li;
       break;
@@ -48,15 +60,22 @@ std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
     const auto num = [&](int c, const char* name) {
       const auto v = c < static_cast<int>(t.size()) ? parse_number(t[c]) : std::nullopt;
       if (!v) p.add(where, std::string(name) + " is missing or not a finite number");
+      return v;
+    };
+    // Physical ranges as for blade files (README, "Ranges"): a blade up to 500 m, a twist within a turn.
+    const auto ranged = [&](std::optional<double> v, const char* name, double lo, double hi, bool open_low) {
+      if (v && !((open_low ? *v > lo : *v >= lo) && *v <= hi))
+        p.add(where, std::string(name) + " must lie within " + (open_low ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "] (got " + fmt(*v) + ")");
       return v.value_or(0.0);
     };
     AeroDynNode node;
-    node.span = num(c_span, "BlSpn");
-    node.twist = num(c_twist, "BlTwist") * deg;
-    node.chord = num(c_chord, "BlChord");
-    const double af = num(c_af, "BlAFID");
-    if (af < 1 || af != static_cast<int>(af)) p.add(where, "BlAFID must be an integer >= 1");
-    node.airfoil_id = static_cast<int>(af);
+    node.span = ranged(num(c_span, "BlSpn"), "BlSpn (m)", 0.0, 500.0, false);
+    node.twist = ranged(num(c_twist, "BlTwist"), "BlTwist (deg)", -180.0, 180.0, false) * deg;
+    node.chord = ranged(num(c_chord, "BlChord"), "BlChord (m)", 0.0, 500.0, true);
+    const double af = num(c_af, "BlAFID").value_or(0.0);
+    const bool af_ok = af >= 1 && af <= 10000 && af == std::floor(af);
+    if (!af_ok) p.add(where, "BlAFID must be an integer >= 1 (and at most 10000; got " + fmt(af) + ")");
+    node.airfoil_id = af_ok ? static_cast<int>(af) : 0;
     node.line = static_cast<int>(li + 1);
     nodes.push_back(node);
   }

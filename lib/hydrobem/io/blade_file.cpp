@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 
@@ -16,19 +17,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string num(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.10g", v);
+  return s;
+}
+
+// Physical ranges, generous (README, "Ranges"): any liquid or gas a rotor runs in, from thin air
+// (0.1 kg/m3, about 15 km up) to dense brines and muds (3000 kg/m3); viscosity from warm water to oils.
 void read_fluid(JsonObject& f, Fluid& fluid, Problems& p) {
-  const auto positive = [&](const char* key, double& field, bool allow_zero) {
+  const auto ranged = [&](const char* key, double& field, bool open_low, double lo, double hi) {
     if (const auto v = f.number(key, false)) {
-      if (allow_zero ? *v < 0.0 : *v <= 0.0)
-        p.add(f.at(key), std::string("must be ") + (allow_zero ? ">= 0" : "> 0") + " (got " + json(*v).dump() + ")");
+      if (!((open_low ? *v > lo : *v >= lo) && *v <= hi))
+        p.add(f.at(key), std::string("must lie within ") + (open_low ? "(" : "[") + num(lo) + ", " + num(hi) + "] (got " + num(*v) + ")");
       field = *v;
     }
   };
-  positive("density_kgpm3", fluid.density, false);
-  positive("kinematic_viscosity_m2ps", fluid.kinematic_viscosity, false);
-  positive("vapor_pressure_Pa", fluid.vapor_pressure, true);
-  positive("atmospheric_pressure_Pa", fluid.atmospheric_pressure, true);
-  positive("gravity_mps2", fluid.gravity, false);
+  ranged("density_kgpm3", fluid.density, false, 0.1, 3000.0);
+  ranged("kinematic_viscosity_m2ps", fluid.kinematic_viscosity, false, 1e-8, 1e-2);
+  ranged("vapor_pressure_Pa", fluid.vapor_pressure, false, 0.0, 1e6);
+  ranged("atmospheric_pressure_Pa", fluid.atmospheric_pressure, false, 0.0, 1e7);
+  ranged("gravity_mps2", fluid.gravity, true, 0.0, 100.0);
   f.reject_unknown();
 }
 
@@ -76,8 +85,16 @@ BladeFile read_blade_file(const std::string& path) {
     bf.site.hub_depth = ro.number("hub_depth_m", false);
     bf.site.water_depth = ro.number("water_depth_m", false);
     ro.reject_unknown();
-    if (bf.site.hub_depth && *bf.site.hub_depth < 0.0) p.add("/rotor/hub_depth_m", "must be >= 0");
-    if (bf.site.water_depth && bf.site.hub_depth && !(*bf.site.water_depth > *bf.site.hub_depth))
+    // Depths within the deepest ocean, 11000 m.
+    const auto depth = [&](const std::optional<double>& d, const char* key) {
+      if (d && !(*d >= 0.0)) p.add(ro.at(key), "must be >= 0 (got " + num(*d) + ")");
+      else if (d && !(*d <= 11000.0)) p.add(ro.at(key), "must be <= 11000 m, the deepest ocean (got " + num(*d) + ")");
+      else return true;
+      return false;
+    };
+    const bool hub_ok = depth(bf.site.hub_depth, "hub_depth_m");  // not compared when out of range
+    if (depth(bf.site.water_depth, "water_depth_m") && hub_ok && bf.site.water_depth && bf.site.hub_depth &&
+        !(*bf.site.water_depth > *bf.site.hub_depth))
       p.add("/rotor/water_depth_m", "must be > hub_depth_m");
   }
 

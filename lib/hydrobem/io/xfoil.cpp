@@ -234,7 +234,12 @@ std::vector<std::pair<double, double>> read_airfoil_coordinates(const std::strin
     seen_first = true;
     if (first && !numeric) continue;                             // the airfoil's name
     if (xy.empty() && numeric && v.size() == 4 && i > 0) continue;  // MSES domain line after the name
-    if (numeric && v.size() == 2) {
+    // Coordinates in chords (0..1) or any length unit, within ±1000 (README, "Ranges").
+    if (numeric && v.size() == 2 && !(std::fabs(v[0]) <= 1e3 && std::fabs(v[1]) <= 1e3)) {
+      if (problems.list().size() < 5)
+        problems.add("line " + std::to_string(i + 1), "x and y must lie within [-1000, 1000] (got " + num(v[0]) + " " + num(v[1]) + ")");
+      xy.emplace_back(0.0, 0.0);
+    } else if (numeric && v.size() == 2) {
       xy.emplace_back(v[0], v[1]);
     } else if (problems.list().size() < 5) {
       problems.add("line " + std::to_string(i + 1), "expected two numbers x y (got '" + lines[i].substr(0, 60) + "')");
