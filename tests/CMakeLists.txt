@@ -25,6 +25,8 @@ hydrobem_test(unit_tests
   unit/test_off_axis.cpp
   unit/test_cavitation.cpp
   unit/test_rotational.cpp
+  unit/test_warm_start.cpp
+  unit/test_reynolds.cpp
   unit/test_blade_elements.cpp
   unit/test_discretisation.cpp)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp)

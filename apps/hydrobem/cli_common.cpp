@@ -65,6 +65,10 @@ void ModelFlags::add_to(CLI::App& app) {
       ->default_str("buhl");
   app.add_flag("--no-wake-rotation", no_wake_rotation, "Tangential induction a' = 0");
   app.add_flag("--no-drag-in-induction", no_drag_in_induction, "Leave drag out of the induction factors");
+  app.add_option("--reynolds", reynolds,
+                 "Speed of the polars' Reynolds number: undisturbed relative speed (CCBlade) or induced W (AeroDyn)")
+      ->check(CLI::IsMember({"undisturbed", "induced"}))
+      ->default_str("undisturbed");
 }
 
 BemOptions ModelFlags::options() const {
@@ -73,6 +77,7 @@ BemOptions ModelFlags::options() const {
   o.hub_loss = !no_hub_loss;
   o.wake_rotation = !no_wake_rotation;
   o.drag_in_induction = !no_drag_in_induction;
+  o.reynolds = reynolds == "induced" ? ReynoldsBasis::induced : ReynoldsBasis::undisturbed;
   o.high_induction = high_induction == "spera" ? HighInduction::spera
                      : high_induction == "none" ? HighInduction::none
                                                 : HighInduction::buhl;

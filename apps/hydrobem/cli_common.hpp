@@ -22,6 +22,7 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
 struct ModelFlags {
   bool no_tip_loss = false, no_hub_loss = false, no_wake_rotation = false, no_drag_in_induction = false;
   std::string high_induction = "buhl";
+  std::string reynolds = "undisturbed";
   void add_to(CLI::App& app);
   BemOptions options() const;
 };

@@ -50,6 +50,36 @@ TEST_CASE("curve output is byte-identical for 1 - 2 and 3 threads", "[cli][curve
   CHECK(one.out == three.out);
 }
 
+TEST_CASE("curve with warm starts is byte-identical for 1 - 2 and 3 threads over several chunks - axial and yawed", "[cli][curve][threads][warm]") {
+  // 136 x 37 = 5032 points: two chunks of 4096, rows of 37 across warm-start blocks of 64; and a yawed grid.
+  for (const std::string grid : {"--tsr 0.5:14:0.1 --pitch -3:6:0.25", "--tsr 1:13:0.5 --yaw 0:30:2.5 --azimuths 8"}) {
+    const std::string args = "curve '" + source_path("blades/rm1.json") + "' " + grid;
+    const auto one = run_cli(args + " --threads 1");
+    const auto two = run_cli(args + " --threads 2");
+    const auto three = run_cli(args + " --threads 3");
+    INFO(grid << ": " << one.err);
+    REQUIRE(one.exit_code == 0);
+    CHECK(parse_csv(one.out).size() > 300);
+    CHECK(one.out == two.out);
+    CHECK(one.out == three.out);
+  }
+}
+
+TEST_CASE("--reynolds induced changes RM1's table and is accepted by every solving command", "[cli][reynolds]") {
+  const std::string blade = "'" + source_path("blades/rm1.json") + "'";
+  const auto und = run_cli("curve " + blade + " --tsr 4:10:2");
+  const auto ind = run_cli("curve " + blade + " --tsr 4:10:2 --reynolds induced");
+  REQUIRE(und.exit_code == 0);
+  REQUIRE(ind.exit_code == 0);
+  CHECK(und.out != ind.out);
+  CHECK(run_cli("curve " + blade + " --tsr 4:10:2 --reynolds undisturbed").out == und.out);
+  CHECK(run_cli("loads " + blade + " --speed 2 --tsr 8 --reynolds induced").exit_code == 0);
+  CHECK(run_cli("power-curve " + blade + " --speeds 1:3:0.5 --rated-power 5e5 --reynolds induced").exit_code == 0);
+  const auto bad = run_cli("curve " + blade + " --reynolds viscous");
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Catch::Contains("--reynolds"));
+}
+
 TEST_CASE("curve over TSR 0:20:0.1 x pitch -10:40:1 finishes with finite rows and honest flags", "[cli][curve][robustness]") {
   for (const char* blade : {"blades/rm1.json", "blades/nrel5mw.json"}) {
     const auto r = run_cli(std::string("curve '") + source_path(blade) + "' --tsr 0:20:0.1 --pitch -10:40:1");

@@ -139,9 +139,11 @@ Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, 
   return Residual(s, v, re, o)(phi);
 }
 
-ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
-                           PhiGuess guess) {
-  const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
+namespace {
+
+// The element solve at a given Reynolds number.
+ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o, PhiGuess guess,
+                      double re) {
   if (v.vx < 0.0)  // flow from behind the rotor: not handled by this solver
     return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::reverse_flow);
   if (v.vx == 0.0 && v.vy == 0.0) return state_from(s, v, geometric(s, v, re, 1.0), re, fluid, ElementStatus::no_flow);
@@ -258,18 +260,39 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
   return state_from(s, v, geometric(s, v, re, loss_factor(s, 1.0, o)), re, fluid, ElementStatus::no_bracket);
 }
 
+}  // namespace
+
+ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
+                           PhiGuess guess) {
+  ElementState st = solve_at(s, v, fluid, o, guess, reynolds(s, std::hypot(v.vx, v.vy), fluid));
+  if (o.reynolds == ReynoldsBasis::undisturbed || !s.polar->re_dependent() || st.status != ElementStatus::converged)
+    return st;
+  // Re from the induced W (model.md §3): repeat the solve from the last root until Re repeats. cl and cd
+  // depend weakly on Re, so the fixed point attracts within a few repeats.
+  for (int repeat = 0; repeat < 30; ++repeat) {
+    const double re = reynolds(s, st.inflow_speed, fluid);
+    if (std::fabs(re - st.re) <= 1e-10 * re) return st;
+    st = solve_at(s, v, fluid, o, PhiGuess{st.phi, st.phi, 1e-4 * st.phi + 1e-9}, re);
+    if (st.status != ElementStatus::converged) return st;
+  }
+  st.status = ElementStatus::reynolds_unconverged;
+  return st;
+}
+
 double phi_guess_from(const ElementState& n, LocalInflow v) {
   if (n.status != ElementStatus::converged) return std::nan("");  // only a solved neighbour says anything
   return std::atan2(v.vx * (1.0 - n.a), v.vy * (1.0 + n.ap));
 }
 
-ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid) {
+ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
+                           ReynoldsBasis basis) {
   Induction in;
   in.a = a;
   in.ap = ap;
   in.phi = std::atan2(v.vx * (1.0 - a), v.vy * (1.0 + ap));
   in.alpha = in.phi - s.theta;
-  const double re = reynolds(s, std::hypot(v.vx, v.vy), fluid);
+  const double w = basis == ReynoldsBasis::induced ? std::hypot(v.vx * (1.0 - a), v.vy * (1.0 + ap)) : std::hypot(v.vx, v.vy);
+  const double re = reynolds(s, w, fluid);
   s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
   return state_from(s, v, in, re, fluid, ElementStatus::converged);
 }

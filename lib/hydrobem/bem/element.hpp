@@ -46,6 +46,7 @@ enum class ElementStatus {
   unloaded,      // F = 0 (element at the tip or hub with that loss on): no load by definition
   no_bracket,    // no sign change in any of Ning's brackets: not converged
   reverse_flow,  // vx < 0 (flow from behind the rotor): not handled by this solver, not converged
+  reynolds_unconverged,  // induced-speed Re (ReynoldsBasis::induced) found no fixed point: not converged
 };
 
 struct ElementState {
@@ -56,7 +57,10 @@ struct ElementState {
   double tangential_force = 0.0;  // T' (N/m), driving
   double inflow_speed = 0.0;      // W (m/s)
   ElementStatus status = ElementStatus::converged;
-  bool converged() const { return status != ElementStatus::no_bracket && status != ElementStatus::reverse_flow; }
+  bool converged() const {
+    return status != ElementStatus::no_bracket && status != ElementStatus::reverse_flow &&
+           status != ElementStatus::reynolds_unconverged;
+  }
 };
 
 // Prandtl tip × hub loss at |sin φ| (model.md §3); 1 where the switches are off.
@@ -78,7 +82,8 @@ struct PhiGuess {
 };
 
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
-// is based on the undisturbed relative speed √(vx² + vy²), as CCBlade does by default.
+// follows o.reynolds: the undisturbed relative speed √(vx² + vy²), or the induced W, solved again from
+// the last root until Re repeats to 1e-10 (a fixed point; a polar without Re dependence needs no repeat).
 ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fluid, const BemOptions& o,
                            PhiGuess guess = {});
 
@@ -115,6 +120,8 @@ class StartingGuesses {
 };
 
 // Loads from given induction factors (no solve): the skewed-wake correction (§6) and tests use this.
-ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid);
+// Re from the undisturbed speed, or from the induced W these factors give (ReynoldsBasis::induced).
+ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
+                           ReynoldsBasis basis = ReynoldsBasis::undisturbed);
 
 }  // namespace hydrobem

@@ -41,11 +41,11 @@ namespace {
 
 // Pitt–Peters skewed-wake correction of one element's axial induction (model.md §6).
 void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double psi, double psi_w, double R,
-                  const Fluid& fluid, ElementState& st) {
+                  const Fluid& fluid, ReynoldsBasis basis, ElementState& st) {
   if (st.status != ElementStatus::converged || gamma_eff == 0.0) return;
   const double chi = std::min((1.0 + 0.6 * st.a) * gamma_eff, 0.5 * pi);
   const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * std::cos(psi - psi_w));
-  ElementState corrected = element_loads(s, v, a, st.ap, fluid);
+  ElementState corrected = element_loads(s, v, a, st.ap, fluid, basis);
   corrected.F = st.F;
   corrected.status = st.status;
   st = corrected;
@@ -69,7 +69,7 @@ std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environmen
         out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
     guess.record(out[i]);
     if (warm) (*warm)[i] = out[i];
-    if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, out[i]);
+    if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);
   }
   return out;
 }

@@ -5,6 +5,9 @@ namespace hydrobem {
 
 enum class HighInduction { buhl, spera, none };
 enum class SkewModel { pitt_peters, none };  // model.md §6
+// Speed the Reynolds number of a polar lookup is based on (model.md §3): the undisturbed relative speed
+// √(Vx² + Vy²) (CCBlade's default), or the induced W (AeroDyn's), found as a fixed point.
+enum class ReynoldsBasis { undisturbed, induced };
 
 struct BemOptions {
   bool tip_loss = true;
@@ -13,6 +16,7 @@ struct BemOptions {
   double spera_ac = 0.2;  // a_c of the Spera correction (the seed thesis' value)
   bool wake_rotation = true;
   bool drag_in_induction = true;
+  ReynoldsBasis reynolds = ReynoldsBasis::undisturbed;
   double phi_tolerance = 1e-12;  // rad, Brent's absolute tolerance on φ
   // Off-axis flow (model.md §6): blade positions averaged and the skewed-wake correction.
   int azimuths = 16;
