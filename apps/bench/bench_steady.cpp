@@ -1,11 +1,14 @@
-// Steady-solver benchmark (not a test): microseconds per axial operating point, single-threaded, for
-// the NREL 5-MW stations (17 elements) and a 100-element version; then wall times of `hydrobem curve`
-// runs: 10^5 axial points on 1 and 2 threads, 10^6 axial points and 10^5 yawed points (16 azimuths)
-// on 2 threads. Run it on an otherwise idle machine.
+// Steady-solver benchmark (not a test). In-process, single-threaded: microseconds per axial operating
+// point of the NREL 5-MW stations (17 elements) and a 100-element version, isolated points (cold) and a
+// 2001-point TSR sweep with warm starts. Then wall times of `hydrobem curve` runs: a 100-element 2001-TSR
+// sweep on 1 thread, and RM1 grids of 1.05 × 10^6 axial and 10^5 yawed points (16 azimuths) on 2 threads.
+// `--reference OLD_HYDROBEM` times the same runs with another build in the same session, for figures
+// measured side by side. Run it on an otherwise idle machine.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "hydrobem/bem/solve.hpp"
@@ -14,12 +17,14 @@
 
 namespace {
 
+namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-// Mean µs per point over a TSR 2–12 sweep, repeated until at least `min_seconds` have passed.
-double us_per_point(const hydrobem::Rotor& rotor, const hydrobem::Fluid& fluid, double min_seconds) {
+// Mean µs per point over TSR 2–12 in `n` steps, repeated until at least `min_seconds` have passed; with
+// `warm`, each sweep runs from one point to the next as curve's rows do.
+double us_per_point(const hydrobem::Rotor& rotor, const hydrobem::Fluid& fluid, int n, bool warm, double min_seconds) {
   using namespace hydrobem;
   const BemOptions options;
   const double U = 10.0, R = rotor.disc_radius();
@@ -27,55 +32,84 @@ double us_per_point(const hydrobem::Rotor& rotor, const hydrobem::Fluid& fluid, 
   long points = 0;
   const auto t0 = Clock::now();
   do {
-    for (int i = 0; i < 1000; ++i) {
-      const double tsr = 2.0 + 10.0 * i / 999.0;
-      checksum += solve(rotor, fluid, {U, tsr * U / R, 0.0}, options).cp;
+    WarmStart state;
+    for (int i = 0; i < n; ++i) {
+      const double tsr = 2.0 + 10.0 * i / (n - 1.0);
+      checksum += solve(rotor, fluid, {U, tsr * U / R, 0.0}, options, warm ? &state : nullptr).cp;
     }
-    points += 1000;
+    points += n;
   } while (seconds_since(t0) < min_seconds);
-  const double us = 1e6 * seconds_since(t0) / static_cast<double>(points);
   if (checksum == 0.123) std::puts("");  // keeps the work observable
-  return us;
+  return 1e6 * seconds_since(t0) / static_cast<double>(points);
+}
+
+// A copy of `blade` with `count` uniform elements, airfoil paths made absolute (older builds have no --elements).
+std::string with_elements(const std::string& blade, int count) {
+  hydrobem::io::BladeFile bf = hydrobem::io::read_blade_file(blade);
+  bf.blade.elements = hydrobem::ElementSpec{count, hydrobem::Spacing::uniform};
+  for (auto& a : bf.airfoils) a.file = fs::absolute(fs::path(blade).parent_path() / a.file).string();
+  const std::string path = (fs::temp_directory_path() / ("hydrobem-bench-" + std::to_string(count) + ".json")).string();
+  std::ofstream(path) << hydrobem::io::blade_file_json(bf);
+  return path;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  namespace fs = std::filesystem;
-  const std::string blade = argc > 1 ? argv[1] : HYDROBEM_SOURCE_DIR "/blades/nrel5mw.json";
+  std::string reference;
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::string(argv[i]) == "--reference") reference = argv[i + 1];
+  const std::string source = HYDROBEM_SOURCE_DIR;
+  const std::string nrel = source + "/blades/nrel5mw.json", rm1 = source + "/blades/rm1.json";
   const fs::path cli = fs::path(argv[0]).parent_path() / "hydrobem";
-  hydrobem::io::BladeFile bf = hydrobem::io::read_blade_file(blade);
 
-  std::printf("hydrobem steady benchmark: %s\n", blade.c_str());
+  hydrobem::io::BladeFile bf = hydrobem::io::read_blade_file(nrel);
+  std::printf("hydrobem steady benchmark (in-process, 1 thread, NREL 5-MW at 10 m/s, TSR 2-12)\n");
   const hydrobem::Rotor stations = hydrobem::make_rotor(bf.blade);
-  std::printf("  %3zu elements (stations):  %8.2f us per operating point (1 thread)\n", stations.elements.size(),
-              us_per_point(stations, bf.fluid, 1.0));
   bf.blade.elements = hydrobem::ElementSpec{100, hydrobem::Spacing::uniform};
   const hydrobem::Rotor fine = hydrobem::make_rotor(bf.blade);
-  std::printf("  %3zu elements (uniform):   %8.2f us per operating point (1 thread)\n", fine.elements.size(),
-              us_per_point(fine, bf.fluid, 1.0));
-
+  for (const auto* r : {&stations, &fine}) {
+    std::printf("  %3zu elements: %7.2f us per isolated point, %7.2f us per point of a 2001-point warm sweep\n",
+                r->elements.size(), us_per_point(*r, bf.fluid, 1000, false, 1.0), us_per_point(*r, bf.fluid, 2001, true, 1.0));
+  }
   if (!fs::exists(cli)) {
     std::printf("  (%s not found: curve timing skipped)\n", cli.c_str());
     return 0;
   }
-  // Grids of 1000 TSR values × 100 (or 1000) pitch or yaw values, written to /dev/null.
-  const auto timed = [&](const std::string& label, const std::string& grid, int threads) {
-    const std::string cmd = cli.string() + " curve " + blade + " --speed 10 --tsr 0.01:10:0.01 " + grid + " --threads " +
-                            std::to_string(threads) + " -o /dev/null";
+  const std::string nrel100 = with_elements(nrel, 100);
+  struct Run {
+    const char* label;
+    std::string blade, grid;
+    int threads;
+    double points;
+  };
+  const Run runs[] = {
+      {"100-element axial TSR sweep, 2001 points", nrel100, "--speed 10 --tsr 2:12:0.005", 1, 2001},
+      {"RM1 axial grid, 1.05e6 points", rm1, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
+      {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
+  };
+  const auto timed = [](const std::string& exe, const Run& r) {
+    const std::string cmd = exe + " curve '" + r.blade + "' " + r.grid + " --threads " + std::to_string(r.threads) +
+                            " -o /dev/null";
     const auto t0 = Clock::now();
     if (std::system(cmd.c_str()) != 0) {
       std::printf("  curve run failed: %s\n", cmd.c_str());
       std::exit(1);
     }
-    const double s = seconds_since(t0);
-    std::printf("  curve, %s, %d thread%s: %7.3f s wall\n", label.c_str(), threads, threads > 1 ? "s" : " ", s);
-    return s;
+    return seconds_since(t0);
   };
-  const double one = timed("10^5 axial points", "--pitch -4.95:5:0.1", 1);
-  const double two = timed("10^5 axial points", "--pitch -4.95:5:0.1", 2);
-  std::printf("  speed-up on 2 threads: %.2fx\n", one / two);
-  timed("10^6 axial points", "--pitch -4.995:5:0.01", 2);
-  timed("10^5 yawed points (16 azimuths)", "--yaw 0.3:30:0.3", 2);
+  std::printf("hydrobem curve, wall time (%s)\n", reference.empty() ? "this build" : "this build | reference");
+  for (const Run& r : runs) {
+    const double s = timed(cli.string(), r);
+    std::printf("  %-45s %d thread%s: %7.3f s (%6.2f us/point)", r.label, r.threads, r.threads > 1 ? "s" : " ", s,
+                1e6 * s / r.points);
+    if (!reference.empty()) {
+      const double old = timed(reference, r);
+      std::printf("  | %7.3f s (%6.2f us/point)", old, 1e6 * old / r.points);
+    }
+    std::printf("\n");
+    std::fflush(stdout);
+  }
+  fs::remove(nrel100);
   return 0;
 }

@@ -61,7 +61,7 @@ TEST_CASE("a warm start from another branch of a multi-root element returns the 
   const BemOptions o;
   for (const auto& [tsr, from, to] : {std::tuple{6.7, -9.0, -8.0}, std::tuple{7.1, -10.0, -9.0}, std::tuple{7.0, 40.0, -10.0}}) {
     const OperatingPoint previous{U, tsr * U / R, from * deg}, op{U, tsr * U / R, to * deg};
-    std::vector<ElementState> warm;
+    WarmSlot warm;
     solve_elements(rotor, bf.fluid, previous, o, &warm);
     const auto w = solve_elements(rotor, bf.fluid, op, o, &warm);
     const auto c = solve_elements(rotor, bf.fluid, op, o);

@@ -189,8 +189,10 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
   // there is one Ning's first bracket admits. R rises through its root there (R(0⁺) < 0 < R(π/2)), so
   // a bracket lying on one side of the root is moved toward it, reusing the evaluated end. `from_guess`:
   // the guess is itself one end (a close warm guess), the residual there saying on which side to look.
+  // `known`: a root already found; where the bracket reached contains it, it is the answer.
   const auto in_momentum_region = [&](double g) { return v.vy > 0.0 && g > eps && g < 0.5 * pi; };
-  const auto near = [&](double g, double d, bool from_guess, int expansions) -> std::optional<ElementState> {
+  const auto near = [&](double g, double d, bool from_guess, int expansions,
+                        const ElementState* known) -> std::optional<ElementState> {
     double lo, hi, flo, fhi;
     if (!from_guess) {
       lo = std::max(eps, g - d), hi = std::min(0.5 * pi, g + d);
@@ -210,18 +212,22 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
         lo = hi, flo = fhi, hi = std::min(0.5 * pi, hi + d), fhi = R(hi);
       }
     }
-    if (brackets_root(flo, fhi)) return solved(lo, hi, flo, fhi);
-    return std::nullopt;
+    if (!brackets_root(flo, fhi)) return std::nullopt;
+    if (known && known->phi >= lo && known->phi <= hi) return *known;
+    return solved(lo, hi, flo, fhi);
   };
+  // A warm start must give the root the neighbour's guess gives (where R has several roots, the branch
+  // continued from the previous point could be another): its root is the answer when it lies in that
+  // guess's first bracket, or in the bracket the guess's search reaches; else that bracket is solved.
   const double g = guess.neighbour, d = 0.02 * g + 1e-4;
-  // A warm start may only reach the root the neighbour's guess would have reached: one inside that
-  // guess's first bracket (where R has several roots, the continued branch could differ). Else cold.
+  std::optional<ElementState> warm;
   if (in_momentum_region(g) && in_momentum_region(guess.warm)) {
-    const auto st = near(guess.warm, guess.warm_spread, true, 6);
-    if (st && st->status == ElementStatus::converged && std::fabs(st->phi - g) <= d) return *st;
+    warm = near(guess.warm, guess.warm_spread, true, 6, nullptr);
+    if (warm && warm->status != ElementStatus::converged) warm.reset();
+    if (warm && std::fabs(warm->phi - g) <= d) return *warm;
   }
   if (in_momentum_region(g))
-    if (const auto st = near(g, d, false, 3)) return *st;
+    if (const auto st = near(g, d, false, 3, warm ? &*warm : nullptr)) return *st;
 
   // In-plane flow faster than the blade (vy < 0, yawed flow at low speed): the geometric inflow angle
   // lies in (π/2, π), but the wake-rotation term can put the root just below π/2 (a' < −1), and near
@@ -282,6 +288,38 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
 double phi_guess_from(const ElementState& n, LocalInflow v) {
   if (n.status != ElementStatus::converged) return std::nan("");  // only a solved neighbour says anything
   return std::atan2(v.vx * (1.0 - n.a), v.vy * (1.0 + n.ap));
+}
+
+StartingGuesses::StartingGuesses(WarmSlot* warm, std::size_t elements) : warm_(warm) {
+  if (!warm_ || (warm_->last.size() == elements && warm_->before.size() == elements)) return;
+  ElementState unsolved;
+  unsolved.status = ElementStatus::no_bracket;  // says nothing to phi_guess_from
+  warm_->last.assign(elements, unsolved);
+  warm_->before.assign(elements, unsolved);
+}
+
+PhiGuess StartingGuesses::operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v) {
+  last_ = {};
+  if (i > 0) last_.neighbour = phi_guess_from(solved[i - 1], v);
+  if (!warm_ || warm_->last[i].status != ElementStatus::converged) return last_;
+  // Linear extrapolation of the induction over the sweep's last two points (a grid row has even steps).
+  ElementState next = warm_->last[i];
+  if (const ElementState& b = warm_->before[i]; b.status == ElementStatus::converged) {
+    next.a = 2.0 * next.a - b.a;
+    next.ap = 2.0 * next.ap - b.ap;
+  }
+  last_.warm = phi_guess_from(next, v);
+  last_.warm_spread = std::isnan(last_error_) ? 1e-3 * std::fabs(last_.warm) + 1e-6 : 2.0 * last_error_ + 1e-9;
+  return last_;
+}
+
+void StartingGuesses::record(std::size_t i, const ElementState& state) {
+  const bool warm_guess = !std::isnan(last_.warm) && state.status == ElementStatus::converged;
+  last_error_ = warm_guess ? std::fabs(state.phi - last_.warm) : std::nan("");
+  if (warm_) {
+    std::swap(warm_->before[i], warm_->last[i]);
+    warm_->last[i] = state;
+  }
 }
 
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,

@@ -90,31 +90,27 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
 // A guess of φ for an element from its neighbour's solved induction (for solve_element).
 double phi_guess_from(const ElementState& neighbour, LocalInflow v);
 
+// One blade position's element states at the last two points of a sweep (the warm start's memory).
+struct WarmSlot {
+  std::vector<ElementState> last, before;
+};
+
 // Starting guesses for the elements of one blade position, solved in order from the root: the inner
-// neighbour's solution at this point and, if `warm` is given, the same element's induction at the
-// previous, nearby operating point, with a first bracket twice as wide as the last element's warm guess
+// neighbour's solution at this point and, with `warm`, the same element's induction extrapolated from
+// the last two points of the sweep, with a first bracket twice as wide as the last element's warm guess
 // was off.
 class StartingGuesses {
  public:
-  explicit StartingGuesses(const std::vector<ElementState>* warm) : warm_(warm) {}
+  // `warm` (optional, in/out): read for the guesses and updated by record() as the elements are solved;
+  // states of another rotor size are dropped.
+  StartingGuesses(WarmSlot* warm, std::size_t elements);
   // Before solving element i; `solved` holds this point's states of the elements before i.
-  PhiGuess operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v) {
-    last_ = {};
-    if (i > 0) last_.neighbour = phi_guess_from(solved[i - 1], v);
-    if (warm_) {
-      last_.warm = phi_guess_from((*warm_)[i], v);
-      last_.warm_spread = std::isnan(last_error_) ? 1e-3 * std::fabs(last_.warm) + 1e-6 : 2.0 * last_error_ + 1e-9;
-    }
-    return last_;
-  }
-  // After solving the element the last guess was for.
-  void record(const ElementState& state) {
-    const bool warm_guess = !std::isnan(last_.warm) && state.status == ElementStatus::converged;
-    last_error_ = warm_guess ? std::fabs(state.phi - last_.warm) : std::nan("");
-  }
+  PhiGuess operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v);
+  // After solving element i (before any skew correction).
+  void record(std::size_t i, const ElementState& state);
 
  private:
-  const std::vector<ElementState>* warm_;
+  WarmSlot* warm_;
   PhiGuess last_;
   double last_error_ = std::nan("");
 };

@@ -54,21 +54,19 @@ void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double
 }  // namespace
 
 std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                            const BemOptions& options, double psi, std::vector<ElementState>* warm) {
+                                            const BemOptions& options, double psi, WarmSlot* warm) {
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
   const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
   const std::size_t n = rotor.elements.size();
   std::vector<ElementState> out(n);
-  StartingGuesses guess(warm && warm->size() == n ? warm : nullptr);
-  if (warm) warm->resize(n);
+  StartingGuesses guess(warm, n);
   for (std::size_t i = 0; i < n; ++i) {
     const ElementFrame f = element_frame(rotor.elements[i].r, psi, rotor.precone, axes);
     const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
     const BladeSection s = section(rotor, i, op.pitch);
         out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
-    guess.record(out[i]);
-    if (warm) (*warm)[i] = out[i];
+    guess.record(i, out[i]);
     if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);
   }
   return out;

@@ -43,10 +43,9 @@ struct WarmStart;
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
                                 const BemOptions& options, WarmStart* warm = nullptr);
 
-// Element states of blade position ψ (rad), skew correction applied. `warm` (optional, in/out): the
-// uncorrected states of a nearby operating point at this position, replaced by this point's.
+// Element states of blade position ψ (rad), skew correction applied. `warm` (optional, in/out): this
+// position's uncorrected states at the last points of a sweep, joined by this point's (solve.hpp).
 std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                            const BemOptions& options, double psi,
-                                            std::vector<ElementState>* warm = nullptr);
+                                            const BemOptions& options, double psi, WarmSlot* warm = nullptr);
 
 }  // namespace hydrobem

@@ -15,16 +15,15 @@ LocalInflow axial_inflow(const Rotor& rotor, std::size_t i, const OperatingPoint
 }
 
 std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
-                                         const BemOptions& options, std::vector<ElementState>* warm) {
+                                         const BemOptions& options, WarmSlot* warm) {
   const std::size_t n = rotor.elements.size();
   std::vector<ElementState> out(n);
-  StartingGuesses guess(warm && warm->size() == n ? warm : nullptr);
+  StartingGuesses guess(warm, n);
   for (std::size_t i = 0; i < n; ++i) {
     const LocalInflow v = axial_inflow(rotor, i, op);
     out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess(out, i, v));
-    guess.record(out[i]);
+    guess.record(i, out[i]);
   }
-  if (warm) *warm = out;
   return out;
 }
 
@@ -60,7 +59,7 @@ bool is_axial(const Environment& env, const OperatingPoint& op) {
 RotorPerformance solve(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
                        WarmStart* warm) {
   if (!is_axial(env, op)) return solve_off_axis(rotor, env, op, options, warm);
-  std::vector<ElementState>* slot = nullptr;
+  WarmSlot* slot = nullptr;
   if (warm) {
     warm->positions.resize(1);
     slot = &warm->positions[0];

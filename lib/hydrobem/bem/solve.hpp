@@ -32,17 +32,17 @@ struct RotorPerformance {
   bool converged() const { return unconverged_elements == 0; }
 };
 
-// Element states of an axial operating point, in element order. `warm` (optional, in/out): the states a
-// nearby operating point left there (the previous point of a grid); each element's solve starts from its
-// induction, and the new states replace them. A warm start changes where the root search begins, never
-// which root is accepted (model.md §3).
+// Element states of an axial operating point, in element order. `warm` (optional, in/out): the states
+// the last points of a sweep left there (the previous points of a grid row); each element's solve starts
+// from their induction, and this point's states join them. A warm start changes where the root search
+// begins, never which root is accepted (model.md §3; see PhiGuess).
 std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid, const OperatingPoint& op,
-                                         const BemOptions& options, std::vector<ElementState>* warm = nullptr);
+                                         const BemOptions& options, WarmSlot* warm = nullptr);
 
-// The element states of the previous, nearby operating point at each blade position (one for axial
-// uniform flow, options.azimuths otherwise), before any skew correction. Empty: a cold start.
+// The warm start of a sweep: for each blade position (one for axial uniform flow, options.azimuths
+// otherwise), the element states of its last two points, before any skew correction. Empty: a cold start.
 struct WarmStart {
-  std::vector<std::vector<ElementState>> positions;
+  std::vector<WarmSlot> positions;
 };
 
 // Thrust, torque, power and coefficients from element states (any solver's).
