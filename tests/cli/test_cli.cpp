@@ -65,7 +65,7 @@ TEST_CASE("curve with warm starts is byte-identical for 1 - 2 and 3 threads over
   }
 }
 
-TEST_CASE("--reynolds induced changes RM1's table and is accepted by every solving command", "[cli][reynolds]") {
+TEST_CASE("reynolds: --reynolds induced changes RM1's table and is accepted by every solving command", "[cli][reynolds]") {
   const std::string blade = "'" + source_path("blades/rm1.json") + "'";
   const auto und = run_cli("curve " + blade + " --tsr 4:10:2");
   const auto ind = run_cli("curve " + blade + " --tsr 4:10:2 --reynolds induced");
