@@ -3,7 +3,8 @@
 // 2001-point TSR sweep with warm starts. Then wall times of `hydrobem curve` runs: a 100-element 2001-TSR
 // sweep on 1 thread, and RM1 grids of 1.05 × 10^6 axial and 10^5 yawed points (16 azimuths) on 2 threads.
 // `--reference OLD_HYDROBEM` times the same runs with another build in the same session, for figures
-// measured side by side. Run it on an otherwise idle machine.
+// measured side by side. Run it on an otherwise idle machine (the whole run takes about 3 minutes).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -43,12 +44,14 @@ double us_per_point(const hydrobem::Rotor& rotor, const hydrobem::Fluid& fluid, 
   return 1e6 * seconds_since(t0) / static_cast<double>(points);
 }
 
-// A copy of `blade` with `count` uniform elements, airfoil paths made absolute (older builds have no --elements).
-std::string with_elements(const std::string& blade, int count) {
+// A copy of `blade` in the temporary directory, airfoil paths made absolute, with `count` uniform elements
+// or (count 0) its stations left unstated: older builds know neither --elements nor "elements": "stations".
+std::string portable_copy(const std::string& blade, int count) {
   hydrobem::io::BladeFile bf = hydrobem::io::read_blade_file(blade);
-  bf.blade.elements = hydrobem::ElementSpec{count, hydrobem::Spacing::uniform};
+  bf.blade.elements = count > 0 ? hydrobem::Elements(hydrobem::ElementSpec{count, hydrobem::Spacing::uniform}) : hydrobem::Elements{};
   for (auto& a : bf.airfoils) a.file = fs::absolute(fs::path(blade).parent_path() / a.file).string();
-  const std::string path = (fs::temp_directory_path() / ("hydrobem-bench-" + std::to_string(count) + ".json")).string();
+  const std::string path =
+      (fs::temp_directory_path() / ("hydrobem-bench-" + fs::path(blade).stem().string() + "-" + std::to_string(count) + ".json")).string();
   std::ofstream(path) << hydrobem::io::blade_file_json(bf);
   return path;
 }
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
     std::printf("  (%s not found: curve timing skipped)\n", cli.c_str());
     return 0;
   }
-  const std::string nrel100 = with_elements(nrel, 100);
+  const std::string nrel100 = portable_copy(nrel, 100), rm1_copy = portable_copy(rm1, 0);
   struct Run {
     const char* label;
     std::string blade, grid;
@@ -85,31 +88,41 @@ int main(int argc, char** argv) {
   };
   const Run runs[] = {
       {"100-element axial TSR sweep, 2001 points", nrel100, "--speed 10 --tsr 2:12:0.005", 1, 2001},
-      {"RM1 axial grid, 1.05e6 points", rm1, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
-      {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
+      {"RM1 axial grid, 1.05e6 points", rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
+      {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
   };
-  const auto timed = [](const std::string& exe, const Run& r) {
-    const std::string cmd = exe + " curve '" + r.blade + "' " + r.grid + " --threads " + std::to_string(r.threads) +
-                            " -o /dev/null";
-    const auto t0 = Clock::now();
-    if (std::system(cmd.c_str()) != 0) {
-      std::printf("  curve run failed: %s\n", cmd.c_str());
-      std::exit(1);
+  // Best of three runs; the per-point figure leaves out the start-up (a one-point run of the same file).
+  const auto wall = [](const std::string& exe, const std::string& blade, const std::string& grid, int threads) {
+    const std::string cmd =
+        exe + " curve '" + blade + "' " + grid + " --threads " + std::to_string(threads) + " -o /dev/null 2>/dev/null";
+    double best = 1e300;
+    for (int k = 0; k < 3; ++k) {
+      const auto t0 = Clock::now();
+      if (std::system(cmd.c_str()) != 0) {
+        std::printf("  curve run failed: %s\n", cmd.c_str());
+        std::exit(1);
+      }
+      best = std::min(best, seconds_since(t0));
     }
-    return seconds_since(t0);
+    return best;
   };
-  std::printf("hydrobem curve, wall time (%s)\n", reference.empty() ? "this build" : "this build | reference");
+  const auto figures = [&](const std::string& exe, const Run& r) {
+    const double s = wall(exe, r.blade, r.grid, r.threads);
+    const double start = wall(exe, r.blade, "--speed 2 --tsr 5", 1);
+    std::printf(" %7.3f s (%6.2f us/point, start-up %.3f s)", s, 1e6 * (s - start) / r.points, start);
+  };
+  std::printf("hydrobem curve, wall time, best of 3 (%s)\n", reference.empty() ? "this build" : "this build | reference");
   for (const Run& r : runs) {
-    const double s = timed(cli.string(), r);
-    std::printf("  %-45s %d thread%s: %7.3f s (%6.2f us/point)", r.label, r.threads, r.threads > 1 ? "s" : " ", s,
-                1e6 * s / r.points);
+    std::printf("  %-42s %d thread%s:", r.label, r.threads, r.threads > 1 ? "s" : " ");
+    figures(cli.string(), r);
     if (!reference.empty()) {
-      const double old = timed(reference, r);
-      std::printf("  | %7.3f s (%6.2f us/point)", old, 1e6 * old / r.points);
+      std::printf("  |");
+      figures(reference, r);
     }
     std::printf("\n");
     std::fflush(stdout);
   }
   fs::remove(nrel100);
+  fs::remove(rm1_copy);
   return 0;
 }

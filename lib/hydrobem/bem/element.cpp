@@ -16,8 +16,13 @@ BladeSection section(const Rotor& rotor, std::size_t i, double pitch) {
 
 namespace {
 
-// Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17.
-inline double prandtl(double x) { return x > 40.0 ? 1.0 : (2.0 / pi) * std::acos(std::exp(-x)); }
+// Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17. For
+// e = exp(−x) < 1e-4, acos(e) = π/2 − e − e³/6 − O(e⁵) is the same double and needs no acos.
+inline double prandtl(double x) {
+  if (x > 40.0) return 1.0;
+  const double e = std::exp(-x);
+  return e < 1e-4 ? 1.0 - (2.0 / pi) * (e + e * e * e / 6.0) : (2.0 / pi) * std::acos(e);
+}
 
 // F = 0 exactly: an element at the tip (or hub) with that loss on carries no load.
 bool unloaded(const BladeSection& s, const BemOptions& o) {

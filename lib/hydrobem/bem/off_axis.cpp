@@ -40,11 +40,12 @@ LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFram
 namespace {
 
 // Pitt–Peters skewed-wake correction of one element's axial induction (model.md §6).
-void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double psi, double psi_w, double R,
+// cos_psi_w = cos(ψ − ψ_w), ψ_w the azimuth of the downwind-most side.
+void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double cos_psi_w, double R,
                   const Fluid& fluid, ReynoldsBasis basis, ElementState& st) {
   if (st.status != ElementStatus::converged || gamma_eff == 0.0) return;
   const double chi = std::min((1.0 + 0.6 * st.a) * gamma_eff, 0.5 * pi);
-  const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * std::cos(psi - psi_w));
+  const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * cos_psi_w);
   ElementState corrected = element_loads(s, v, a, st.ap, fluid, basis);
   corrected.F = st.F;
   corrected.status = st.status;
@@ -58,16 +59,20 @@ std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environmen
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
   const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
+  const double cos_psi_w = std::cos(psi - psi_w);
+  const ElementFrame unit = element_frame(1.0, psi, rotor.precone, axes);  // the frame is r-independent but for height
   const std::size_t n = rotor.elements.size();
   std::vector<ElementState> out(n);
   StartingGuesses guess(warm, n);
   for (std::size_t i = 0; i < n; ++i) {
-    const ElementFrame f = element_frame(rotor.elements[i].r, psi, rotor.precone, axes);
+    ElementFrame f = unit;
+    f.height *= rotor.elements[i].r;
     const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
     const BladeSection s = section(rotor, i, op.pitch);
-        out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
+    out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
     guess.record(i, out[i]);
-    if (options.skew == SkewModel::pitt_peters) correct_skew(s, v, gamma_eff, psi, psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);
+    if (options.skew == SkewModel::pitt_peters)
+      correct_skew(s, v, gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);
   }
   return out;
 }
@@ -76,6 +81,7 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
                              const std::vector<ElementState>& el, double psi, double safety_factor) {
   if (!env.site.hub_depth) return std::nan("");
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
+  const double unit_height = element_frame(1.0, psi, rotor.precone, axes).height;
   double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < el.size(); ++i) {
     const auto& e = rotor.elements[i];
@@ -83,8 +89,8 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
     if (!(el[i].inflow_speed > 0.0)) continue;  // no flow over the element: nothing can cavitate
     // F = 0 at the tip (or hub) node: no load, and its α (induction-free) says nothing of cp_min there.
     if (el[i].status == ElementStatus::unloaded) continue;
-    const double depth = *env.site.hub_depth - element_frame(e.r, psi, rotor.precone, axes).height;
-    const double cp_min = e.polar.lookup(el[i].alpha, el[i].re).cp_min;
+    const double depth = *env.site.hub_depth - e.r * unit_height;
+    const double cp_min = e.polar.cp_min_at(el[i].alpha, el[i].re);
     if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min
     m = std::min(m, cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor));
   }

@@ -61,6 +61,12 @@ class ElementPolar {
     cd = s.eval(cd_);
   }
 
+  // cp_min alone (NaN when unavailable), for cavitation margins.
+  double cp_min_at(double alpha, double re) const {
+    if (cp_min_.empty()) return std::nan("");
+    std::size_t hint = 0;
+    return stencil(alpha, re, hint).eval(cp_min_);
+  }
   bool has_cp_min() const { return !cp_min_.empty(); }
   bool re_dependent() const { return re_.size() > 1; }
   const std::vector<double>& alpha() const { return alpha_; }
