@@ -82,14 +82,14 @@ int main(int argc, char** argv) {
   const std::string nrel100 = portable_copy(nrel, 100), rm1_copy = portable_copy(rm1, 0);
   struct Run {
     const char* label;
-    std::string blade, grid;
+    std::string blade, reference_blade, grid;
     int threads;
     double points;
   };
   const Run runs[] = {
-      {"100-element axial TSR sweep, 2001 points", nrel100, "--speed 10 --tsr 2:12:0.005", 1, 2001},
-      {"RM1 axial grid, 1.05e6 points", rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
-      {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
+      {"100-element axial TSR sweep, 2001 points", nrel100, nrel100, "--speed 10 --tsr 2:12:0.005", 1, 2001},
+      {"RM1 axial grid, 1.05e6 points", rm1, rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
+      {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1, rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
   };
   // Best of three runs; the per-point figure leaves out the start-up (a one-point run of the same file).
   const auto wall = [](const std::string& exe, const std::string& blade, const std::string& grid, int threads) {
@@ -106,18 +106,18 @@ int main(int argc, char** argv) {
     }
     return best;
   };
-  const auto figures = [&](const std::string& exe, const Run& r) {
-    const double s = wall(exe, r.blade, r.grid, r.threads);
-    const double start = wall(exe, r.blade, "--speed 2 --tsr 5", 1);
+  const auto figures = [&](const std::string& exe, const std::string& blade, const Run& r) {
+    const double s = wall(exe, blade, r.grid, r.threads);
+    const double start = wall(exe, blade, "--speed 2 --tsr 5", 1);
     std::printf(" %7.3f s (%6.2f us/point, start-up %.3f s)", s, 1e6 * (s - start) / r.points, start);
   };
   std::printf("hydrobem curve, wall time, best of 3 (%s)\n", reference.empty() ? "this build" : "this build | reference");
   for (const Run& r : runs) {
     std::printf("  %-42s %d thread%s:", r.label, r.threads, r.threads > 1 ? "s" : " ");
-    figures(cli.string(), r);
+    figures(cli.string(), r.blade, r);
     if (!reference.empty()) {
       std::printf("  |");
-      figures(reference, r);
+      figures(reference, r.reference_blade, r);
     }
     std::printf("\n");
     std::fflush(stdout);

@@ -103,55 +103,78 @@ int run(const CurveArgs& a) {
   io::OutputFile out(a.output);
   out.write(writer.header());
   Progress progress("curve", total, a.progress);
-  // Rows are solved and formatted in parallel, then written in grid order.
-  constexpr std::size_t chunk = 4096, warm_block = 64;  // chunks are whole blocks
-  std::vector<std::string> rows(std::min(chunk, total));
-  std::vector<char> row_converged(rows.size()), row_margin(rows.size());
-  std::string text;
+  // Rows are solved and formatted in parallel chunk by chunk, and written in grid order: one thread writes
+  // the previous chunk while the others start on the next (two row buffers).
+  constexpr std::size_t chunk = 8192, warm_block = 64;  // chunks are whole blocks
+  struct Rows {
+    std::vector<std::string> text;
+    std::vector<char> converged, margin;
+    std::size_t start = 0, n = 0;
+  };
+  Rows buffers[2];
+  for (auto& b : buffers) {
+    b.text.resize(std::min(chunk, total));
+    b.converged.resize(b.text.size());
+    b.margin.resize(b.text.size());
+  }
   std::size_t unconverged = 0, no_margin = 0;
-  for (std::size_t start = 0; start < total; start += chunk) {
-    const std::size_t n = std::min(chunk, total - start);
+  const auto write_rows = [&](const Rows& done) {
+    for (std::size_t i = 0; i < done.n; ++i) {
+      out.write(done.text[i]);
+      unconverged += done.converged[i] ? 0 : 1;
+      no_margin += done.margin[i] ? 0 : 1;
+    }
+    progress.update(done.start + done.n);
+  };
+  for (std::size_t start = 0, k = 0; start < total; start += chunk, k ^= 1) {
+    Rows& rows = buffers[k];
+    const Rows& previous = buffers[k ^ 1];
+    rows.start = start;
+    rows.n = std::min(chunk, total - start);
     std::exception_ptr failure;
     // Each point's solve starts from the previous point's (the next TSR, pitch or yaw is a close guess),
     // but only inside fixed blocks of the grid and along one row: a result depends on its place in the
     // grid alone, never on the threads.
-    const std::size_t blocks = (n + warm_block - 1) / warm_block;
-#pragma omp parallel for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      WarmStart warm;
-      for (std::size_t i = b * warm_block; i < std::min(n, (b + 1) * warm_block); ++i) try {
-        const Grid::Index idx = g.at(start + i);
-        if (!g.follows_previous(start + i)) warm.positions.clear();
-        const OperatingPoint op = point(idx);
-        const RotorPerformance r = solve(rotor, env, op, options, &warm);
-        const double x = g.x[idx.x];  // the grid values are echoed exactly
-        const bool has_margin = !std::isnan(r.min_cavitation_margin);
-        const double cells[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
-                                g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
-                                r.tilt_moment, r.yaw_moment, r.root_flap_moment_range,
-                                r.min_cavitation_margin, has_margin ? double(r.min_cavitation_margin < 0.0) : std::nan(""),
-                                double(r.converged()), double(r.unconverged_elements), g.tilt[idx.t]};
-        for (std::size_t c = 0; c < 16; ++c)
-          if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
-        std::string& row = rows[i];
-        row.clear();
-        writer.append_row(row, cells);
-        row_converged[i] = r.converged();
-        row_margin[i] = has_margin;
+    const std::size_t blocks = (rows.n + warm_block - 1) / warm_block;
+#pragma omp parallel
+    {
+#pragma omp single nowait
+      try {
+        if (start > 0) write_rows(previous);
       } catch (...) {
 #pragma omp critical
         failure = std::current_exception();
       }
+#pragma omp for schedule(dynamic, 1)
+      for (std::size_t b = 0; b < blocks; ++b) {
+        WarmStart warm;
+        for (std::size_t i = b * warm_block; i < std::min(rows.n, (b + 1) * warm_block); ++i) try {
+          const Grid::Index idx = g.at(start + i);
+          if (!g.follows_previous(start + i)) warm.positions.clear();
+          const OperatingPoint op = point(idx);
+          const RotorPerformance r = solve(rotor, env, op, options, &warm);
+          const double x = g.x[idx.x];  // the grid values are echoed exactly
+          const bool has_margin = !std::isnan(r.min_cavitation_margin);
+          const double cells[] = {op.speed, by_rpm ? r.tsr : x, by_rpm ? x : op.omega * 60.0 / (2.0 * pi),
+                                  g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
+                                  r.tilt_moment, r.yaw_moment, r.root_flap_moment_range,
+                                  r.min_cavitation_margin, has_margin ? double(r.min_cavitation_margin < 0.0) : std::nan(""),
+                                  double(r.converged()), double(r.unconverged_elements), g.tilt[idx.t]};
+          for (std::size_t c = 0; c < 16; ++c)
+            if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
+          std::string& row = rows.text[i];
+          row.clear();
+          writer.append_row(row, cells);
+          rows.converged[i] = r.converged();
+          rows.margin[i] = has_margin;
+        } catch (...) {
+#pragma omp critical
+          failure = std::current_exception();
+        }
+      }
     }
     if (failure) std::rethrow_exception(failure);
-    text.clear();
-    for (std::size_t i = 0; i < n; ++i) {
-      text += rows[i];
-      unconverged += row_converged[i] ? 0 : 1;
-      no_margin += row_margin[i] ? 0 : 1;
-    }
-    out.write(text);
-    progress.update(start + n);
+    if (start + rows.n >= total) write_rows(rows);
   }
   out.commit();
   progress.finish();

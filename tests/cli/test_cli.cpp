@@ -65,6 +65,17 @@ TEST_CASE("curve with warm starts is byte-identical for 1 - 2 and 3 threads over
   }
 }
 
+TEST_CASE("parked and slow rotors in yawed and tilted flow give finite rows (in-plane speed at round-off level)", "[cli][curve][robustness][off-axis]") {
+  // NREL 5-MW at TSR 0, pitch 24, yaw 30: at psi = 90 deg the in-plane speed is 1.7 cos(90 deg) = 1e-16 m/s,
+  // which once made a' overflow (an internal error).
+  for (const char* blade : {"blades/rm1.json", "blades/nrel5mw.json"}) {
+    const auto r = run_cli(std::string("curve '") + source_path(blade) + "' --tsr 0:2:0.25 --pitch -10:40:2 --yaw 0,15,30,60,89 --tilt -30,0,30 --azimuths 16");
+    INFO(blade << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(parse_csv(r.out).size() == 1 + 9 * 26 * 5 * 3);
+  }
+}
+
 TEST_CASE("reynolds: --reynolds induced changes RM1's table and is accepted by every solving command", "[cli][reynolds]") {
   const std::string blade = "'" + source_path("blades/rm1.json") + "'";
   const auto und = run_cli("curve " + blade + " --tsr 4:10:2");

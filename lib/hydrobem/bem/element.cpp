@@ -163,7 +163,10 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
   if (v.vx == 0.0) {  // spinning in still water: φ = 0, nothing to induce
     return state_from(s, v, geometric(s, v, re, loss_factor(s, 0.0, o)), re, fluid, ElementStatus::converged);
   }
-  if (v.vy == 0.0) {  // parked: φ = π/2 closed form, k from drag only (cos φ = 0), no wake rotation
+  // Parked: φ = π/2 closed form, k from drag only (cos φ = 0), no wake rotation. An in-plane speed at
+  // round-off level (cos 90° ≈ 6e-17 in yawed flow) counts as none: Ning's residual would put k' a few ulps
+  // from 1 there, and a' = k'/(1 − k') overflows.
+  if (std::fabs(v.vy) <= 1e-9 * std::fabs(v.vx)) {
     Induction in = geometric(s, v, re, loss_factor(s, 1.0, o));
     const double sigma_p = s.blades * s.chord / (2.0 * pi * s.r);
     in.k = sigma_p * (o.drag_in_induction ? in.cd : 0.0) / (4.0 * in.F);
@@ -306,9 +309,9 @@ StartingGuesses::StartingGuesses(WarmSlot* warm, std::size_t elements) : warm_(w
   warm_->before.assign(elements, unsolved);
 }
 
-PhiGuess StartingGuesses::operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v) {
+PhiGuess StartingGuesses::operator()(std::size_t i, LocalInflow v) {
   last_ = {};
-  if (i > 0) last_.neighbour = phi_guess_from(solved[i - 1], v);
+  if (i > 0) last_.neighbour = phi_guess_from(neighbour_, v);
   if (!warm_ || warm_->last[i].status != ElementStatus::converged) return last_;
   // Linear extrapolation of the induction over the sweep's last two points (a grid row has even steps).
   ElementState next = warm_->last[i];
@@ -322,6 +325,7 @@ PhiGuess StartingGuesses::operator()(const std::vector<ElementState>& solved, st
 }
 
 void StartingGuesses::record(std::size_t i, const ElementState& state) {
+  neighbour_ = state;
   const bool warm_guess = !std::isnan(last_.warm) && state.status == ElementStatus::converged;
   last_error_ = warm_guess ? std::fabs(state.phi - last_.warm) : std::nan("");
   if (warm_) {

@@ -96,7 +96,7 @@ struct WarmSlot {
 };
 
 // Starting guesses for the elements of one blade position, solved in order from the root: the inner
-// neighbour's solution at this point and, with `warm`, the same element's induction extrapolated from
+// neighbour's solution at this point (its own, before a skew correction) and, with `warm`, the same element's induction extrapolated from
 // the last two points of the sweep, with a first bracket twice as wide as the last element's warm guess
 // was off.
 class StartingGuesses {
@@ -104,13 +104,14 @@ class StartingGuesses {
   // `warm` (optional, in/out): read for the guesses and updated by record() as the elements are solved;
   // states of another rotor size are dropped.
   StartingGuesses(WarmSlot* warm, std::size_t elements);
-  // Before solving element i; `solved` holds this point's states of the elements before i.
-  PhiGuess operator()(const std::vector<ElementState>& solved, std::size_t i, LocalInflow v);
-  // After solving element i (before any skew correction).
+  // Before solving element i, the elements before it solved and recorded.
+  PhiGuess operator()(std::size_t i, LocalInflow v);
+  // After solving element i, before any skew correction: the guesses use the solve's own induction.
   void record(std::size_t i, const ElementState& state);
 
  private:
   WarmSlot* warm_;
+  ElementState neighbour_;  // the last recorded element
   PhiGuess last_;
   double last_error_ = std::nan("");
 };

@@ -69,7 +69,7 @@ std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environmen
     f.height *= rotor.elements[i].r;
     const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
     const BladeSection s = section(rotor, i, op.pitch);
-    out[i] = solve_element(s, v, env.fluid, options, guess(out, i, v));
+    out[i] = solve_element(s, v, env.fluid, options, guess(i, v));
     guess.record(i, out[i]);
     if (options.skew == SkewModel::pitt_peters)
       correct_skew(s, v, gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);

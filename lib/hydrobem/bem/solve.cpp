@@ -21,7 +21,7 @@ std::vector<ElementState> solve_elements(const Rotor& rotor, const Fluid& fluid,
   StartingGuesses guess(warm, n);
   for (std::size_t i = 0; i < n; ++i) {
     const LocalInflow v = axial_inflow(rotor, i, op);
-    out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess(out, i, v));
+    out[i] = solve_element(section(rotor, i, op.pitch), v, fluid, options, guess(i, v));
     guess.record(i, out[i]);
   }
   return out;
