@@ -313,13 +313,11 @@ PhiGuess StartingGuesses::operator()(std::size_t i, LocalInflow v) {
   last_ = {};
   if (i > 0) last_.neighbour = phi_guess_from(neighbour_, v);
   if (!warm_ || warm_->last[i].status != ElementStatus::converged) return last_;
-  // Linear extrapolation of the induction over the sweep's last two points (a grid row has even steps).
-  ElementState next = warm_->last[i];
-  if (const ElementState& b = warm_->before[i]; b.status == ElementStatus::converged) {
-    next.a = 2.0 * next.a - b.a;
-    next.ap = 2.0 * next.ap - b.ap;
-  }
-  last_.warm = phi_guess_from(next, v);
+  // Linear extrapolation of φ over the sweep's last two points (a grid row has even steps); from one
+  // point, its induction at this point's inflow.
+  const ElementState& a = warm_->last[i];
+  const ElementState& b = warm_->before[i];
+  last_.warm = b.status == ElementStatus::converged ? 2.0 * a.phi - b.phi : phi_guess_from(a, v);
   last_.warm_spread = std::isnan(last_error_) ? 1e-3 * std::fabs(last_.warm) + 1e-6 : 2.0 * last_error_ + 1e-9;
   return last_;
 }
@@ -339,10 +337,11 @@ ElementState element_loads(const BladeSection& s, LocalInflow v, double a, doubl
   Induction in;
   in.a = a;
   in.ap = ap;
-  in.phi = std::atan2(v.vx * (1.0 - a), v.vy * (1.0 + ap));
+  const double wx = v.vx * (1.0 - a), wy = v.vy * (1.0 + ap), w = std::sqrt(wx * wx + wy * wy);
+  in.phi = std::atan2(wx, wy);
+  if (w > 0.0) in.sin_phi = wx / w, in.cos_phi = wy / w;  // φ's sine and cosine, without evaluating them
   in.alpha = in.phi - s.theta;
-  const double w = basis == ReynoldsBasis::induced ? std::hypot(v.vx * (1.0 - a), v.vy * (1.0 + ap)) : std::hypot(v.vx, v.vy);
-  const double re = reynolds(s, w, fluid);
+  const double re = reynolds(s, basis == ReynoldsBasis::induced ? w : std::sqrt(v.vx * v.vx + v.vy * v.vy), fluid);
   s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
   return state_from(s, v, in, re, fluid, ElementStatus::converged);
 }

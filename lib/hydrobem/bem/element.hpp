@@ -96,9 +96,9 @@ struct WarmSlot {
 };
 
 // Starting guesses for the elements of one blade position, solved in order from the root: the inner
-// neighbour's solution at this point (its own, before a skew correction) and, with `warm`, the same element's induction extrapolated from
-// the last two points of the sweep, with a first bracket twice as wide as the last element's warm guess
-// was off.
+// neighbour's solution at this point (its own, before a skew correction) and, with `warm`, the same
+// element's φ extrapolated from the last two points of the sweep, with a first bracket twice as wide as
+// the last element's warm guess was off.
 class StartingGuesses {
  public:
   // `warm` (optional, in/out): read for the guesses and updated by record() as the elements are solved;
