@@ -42,6 +42,7 @@ ElementState state_from(const BladeSection& s, LocalInflow v, const Induction& i
   st.cd = in.cd;
   st.F = in.F;
   st.re = re;
+  st.alpha_segment = in.alpha_segment;
   const double wx = v.vx * (1.0 - in.a), wy = v.vy * (1.0 + in.ap);
   st.inflow_speed = std::sqrt(wx * wx + wy * wy);
   const double q = 0.5 * fluid.density * st.inflow_speed * st.inflow_speed * s.chord;
@@ -89,8 +90,8 @@ inline double induction_from(double k, double F, const BemOptions& o) {
 // Ning's residual for one element solve, with what does not depend on φ computed once.
 class Residual {
  public:
-  Residual(const BladeSection& s, LocalInflow v, double re, const BemOptions& o)
-      : s_(s), o_(o), rows_(s.polar->rows(re)), inv_lambda_r_(v.vx / v.vy),
+  Residual(const BladeSection& s, LocalInflow v, double re, const BemOptions& o, std::size_t alpha_segment = 0)
+      : hint_(alpha_segment), s_(s), o_(o), rows_(s.polar->rows(re)), inv_lambda_r_(v.vx / v.vy),
         sigma_p_(s.blades * s.chord / (2.0 * pi * s.r)),
         tip_x_(o.tip_loss ? s.blades * (s.tip_radius - s.r) / (2.0 * s.r) : -1.0),
         hub_x_(o.hub_loss && s.hub_radius > 0.0 ? s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) : -1.0) {}
@@ -100,6 +101,7 @@ class Residual {
     in.phi = phi;
     in.alpha = phi - s_.theta;
     s_.polar->lift_drag(in.alpha, rows_, in.cl, in.cd, hint_);
+    in.alpha_segment = hint_;
     const double sp = std::sin(phi), cp = std::cos(phi);
     in.sin_phi = sp;
     in.cos_phi = cp;
@@ -124,11 +126,11 @@ class Residual {
   }
 
  private:
+  mutable std::size_t hint_;  // α segment of the last lookup
   const BladeSection& s_;
   const BemOptions& o_;
   ElementPolar::ReRows rows_;  // the Re rows of the polar, located once
   double inv_lambda_r_, sigma_p_, tip_x_, hub_x_;
-  mutable std::size_t hint_ = 0;  // α segment of the last lookup
 };
 
 }  // namespace
@@ -174,7 +176,7 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
     return state_from(s, v, in, re, fluid, ElementStatus::converged);
   }
 
-  const Residual residual(s, v, re, o);
+  const Residual residual(s, v, re, o, guess.alpha_segment);
   // The last few evaluations are kept: Brent's answer is always one of them, so the state at the root
   // needs no evaluation of its own.
   Induction recent[3];
@@ -318,6 +320,7 @@ PhiGuess StartingGuesses::operator()(std::size_t i, LocalInflow v) {
   const ElementState& a = warm_->last[i];
   const ElementState& b = warm_->before[i];
   last_.warm = b.status == ElementStatus::converged ? 2.0 * a.phi - b.phi : phi_guess_from(a, v);
+  last_.alpha_segment = a.alpha_segment;
   last_.warm_spread = std::isnan(last_error_) ? 1e-3 * std::fabs(last_.warm) + 1e-6 : 2.0 * last_error_ + 1e-9;
   return last_;
 }
@@ -333,7 +336,7 @@ void StartingGuesses::record(std::size_t i, const ElementState& state) {
 }
 
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
-                           ReynoldsBasis basis) {
+                           ReynoldsBasis basis, std::size_t alpha_segment) {
   Induction in;
   in.a = a;
   in.ap = ap;
@@ -342,7 +345,8 @@ ElementState element_loads(const BladeSection& s, LocalInflow v, double a, doubl
   if (w > 0.0) in.sin_phi = wx / w, in.cos_phi = wy / w;  // φ's sine and cosine, without evaluating them
   in.alpha = in.phi - s.theta;
   const double re = reynolds(s, basis == ReynoldsBasis::induced ? w : std::sqrt(v.vx * v.vx + v.vy * v.vy), fluid);
-  s.polar->lift_drag(in.alpha, re, in.cl, in.cd);
+  in.alpha_segment = alpha_segment;
+  s.polar->lift_drag(in.alpha, s.polar->rows(re), in.cl, in.cd, in.alpha_segment);
   return state_from(s, v, in, re, fluid, ElementStatus::converged);
 }
 

@@ -37,6 +37,7 @@ struct Induction {
   double k = 0.0, kp = 0.0; // model.md §3
   double a = 0.0, ap = 0.0;
   double residual = 0.0;
+  std::size_t alpha_segment = 0;  // α's segment in the element's polar table (a lookup hint)
   double sin_phi = std::nan(""), cos_phi = std::nan("");  // NaN where φ was not evaluated by the residual
 };
 
@@ -56,6 +57,7 @@ struct ElementState {
   double normal_force = 0.0;      // N' (N/m), along +x
   double tangential_force = 0.0;  // T' (N/m), driving
   double inflow_speed = 0.0;      // W (m/s)
+  std::size_t alpha_segment = 0;  // α's segment in the element's polar table: a hint for later lookups
   ElementStatus status = ElementStatus::converged;
   bool converged() const {
     return status != ElementStatus::no_bracket && status != ElementStatus::reverse_flow &&
@@ -79,6 +81,7 @@ Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, 
 struct PhiGuess {
   double neighbour = std::nan("");
   double warm = std::nan(""), warm_spread = std::nan("");
+  std::size_t alpha_segment = 0;  // where the polar lookups start
 };
 
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
@@ -118,7 +121,8 @@ class StartingGuesses {
 
 // Loads from given induction factors (no solve): the skewed-wake correction (§6) and tests use this.
 // Re from the undisturbed speed, or from the induced W these factors give (ReynoldsBasis::induced).
+// `alpha_segment`: where the polar lookup starts (a hint, e.g. the solved state's).
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
-                           ReynoldsBasis basis = ReynoldsBasis::undisturbed);
+                           ReynoldsBasis basis = ReynoldsBasis::undisturbed, std::size_t alpha_segment = 0);
 
 }  // namespace hydrobem

@@ -46,7 +46,7 @@ void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double
   if (st.status != ElementStatus::converged || gamma_eff == 0.0) return;
   const double chi = std::min((1.0 + 0.6 * st.a) * gamma_eff, 0.5 * pi);
   const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * cos_psi_w);
-  ElementState corrected = element_loads(s, v, a, st.ap, fluid, basis);
+  ElementState corrected = element_loads(s, v, a, st.ap, fluid, basis, st.alpha_segment);
   corrected.F = st.F;
   corrected.status = st.status;
   st = corrected;
@@ -90,7 +90,7 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
     // F = 0 at the tip (or hub) node: no load, and its α (induction-free) says nothing of cp_min there.
     if (el[i].status == ElementStatus::unloaded) continue;
     const double depth = *env.site.hub_depth - e.r * unit_height;
-    const double cp_min = e.polar.cp_min_at(el[i].alpha, el[i].re);
+    const double cp_min = e.polar.cp_min_at(el[i].alpha, el[i].re, el[i].alpha_segment);
     if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min
     m = std::min(m, cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor));
   }

@@ -61,10 +61,9 @@ class ElementPolar {
     cd = s.eval(cd_);
   }
 
-  // cp_min alone (NaN when unavailable), for cavitation margins.
-  double cp_min_at(double alpha, double re) const {
+  // cp_min alone (NaN when unavailable), for cavitation margins; `hint`: the α segment to try first.
+  double cp_min_at(double alpha, double re, std::size_t hint = 0) const {
     if (cp_min_.empty()) return std::nan("");
-    std::size_t hint = 0;
     return stencil(alpha, re, hint).eval(cp_min_);
   }
   bool has_cp_min() const { return !cp_min_.empty(); }
