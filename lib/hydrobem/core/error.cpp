@@ -1,5 +1,7 @@
 #include "hydrobem/core/error.hpp"
 
+#include <cstdio>
+
 namespace hydrobem {
 
 namespace {
@@ -23,5 +25,11 @@ std::string render(const std::vector<Problem>& problems) {
 
 InputError::InputError(std::string file, std::vector<Problem> problems)
     : std::runtime_error(render(with_file(file, problems))), file_(file), problems_(with_file(file, std::move(problems))) {}
+
+std::string message_number(double v) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.10g", v);
+  return s;
+}
 
 }  // namespace hydrobem

@@ -50,4 +50,7 @@ class Problems {
 
 inline void Problems::append(const InputError& e) { append(e.problems()); }
 
+// A value as the messages quote it: up to 10 significant digits ("got 1e+308").
+std::string message_number(double v);
+
 }  // namespace hydrobem

@@ -10,14 +10,6 @@
 
 namespace hydrobem::io {
 
-namespace {
-std::string fmt(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.10g", v);
-  return s;
-}
-}  // namespace
-
 std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
   // "N  NumBlNds ..." then a column-name line, a units line and N rows.
@@ -65,7 +57,7 @@ std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
     // Physical ranges as for blade files (README, "Ranges"): a blade up to 500 m, a twist within a turn.
     const auto ranged = [&](std::optional<double> v, const char* name, double lo, double hi, bool open_low) {
       if (v && !((open_low ? *v > lo : *v >= lo) && *v <= hi))
-        p.add(where, std::string(name) + " must lie within " + (open_low ? "(" : "[") + fmt(lo) + ", " + fmt(hi) + "] (got " + fmt(*v) + ")");
+        p.add(where, std::string(name) + " must lie within " + (open_low ? "(" : "[") + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(*v) + ")");
       return v.value_or(0.0);
     };
     AeroDynNode node;
@@ -74,7 +66,7 @@ std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
     node.chord = ranged(num(c_chord, "BlChord"), "BlChord (m)", 0.0, 500.0, true);
     const double af = num(c_af, "BlAFID").value_or(0.0);
     const bool af_ok = af >= 1 && af <= 10000 && af == std::floor(af);
-    if (!af_ok) p.add(where, "BlAFID must be an integer >= 1 (and at most 10000; got " + fmt(af) + ")");
+    if (!af_ok) p.add(where, "BlAFID must be an integer >= 1 (and at most 10000; got " + message_number(af) + ")");
     node.airfoil_id = af_ok ? static_cast<int>(af) : 0;
     node.line = static_cast<int>(li + 1);
     nodes.push_back(node);

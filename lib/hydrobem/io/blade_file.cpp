@@ -7,6 +7,7 @@
 #include <map>
 
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/io/json_object.hpp"
 
@@ -17,19 +18,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string num(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.10g", v);
-  return s;
-}
-
 // Physical ranges, generous (README, "Ranges"): any liquid or gas a rotor runs in, from thin air
 // (0.1 kg/m3, about 15 km up) to dense brines and muds (3000 kg/m3); viscosity from warm water to oils.
 void read_fluid(JsonObject& f, Fluid& fluid, Problems& p) {
   const auto ranged = [&](const char* key, double& field, bool open_low, double lo, double hi) {
     if (const auto v = f.number(key, false)) {
       if (!((open_low ? *v > lo : *v >= lo) && *v <= hi))
-        p.add(f.at(key), std::string("must lie within ") + (open_low ? "(" : "[") + num(lo) + ", " + num(hi) + "] (got " + num(*v) + ")");
+        p.add(f.at(key), std::string("must lie within ") + (open_low ? "(" : "[") + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(*v) + ")");
       field = *v;
     }
   };
@@ -87,8 +82,8 @@ BladeFile read_blade_file(const std::string& path) {
     ro.reject_unknown();
     // Depths within the deepest ocean, 11000 m.
     const auto depth = [&](const std::optional<double>& d, const char* key) {
-      if (d && !(*d >= 0.0)) p.add(ro.at(key), "must be >= 0 (got " + num(*d) + ")");
-      else if (d && !(*d <= 11000.0)) p.add(ro.at(key), "must be <= 11000 m, the deepest ocean (got " + num(*d) + ")");
+      if (d && !(*d >= 0.0)) p.add(ro.at(key), "must be >= 0 (got " + message_number(*d) + ")");
+      else if (d && !(*d <= 11000.0)) p.add(ro.at(key), "must be <= 11000 m, the deepest ocean (got " + message_number(*d) + ")");
       else return true;
       return false;
     };

@@ -12,12 +12,6 @@ namespace hydrobem::io {
 
 namespace {
 
-std::string num(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.10g", v);
-  return s;
-}
-
 // Physical ranges of a polar's values, generous (README, "Ranges"), beyond the rules of validate():
 // |cl|, |cm| <= 10 and cd <= 10 hold for any section in any flow (a flat plate broadside has cd ≈ 2);
 // cp_min <= 1 because no surface pressure exceeds stagnation; Re up to 1e10 (a ship's hull).
@@ -27,7 +21,7 @@ std::vector<PolarFault> range_faults(const Polar& polar) {
   for (std::size_t ti = 0; ti < polar.tables.size(); ++ti) {
     const PolarTable& t = polar.tables[ti];
     const int it = static_cast<int>(ti);
-    if (std::isfinite(t.re) && t.re > 1e10) f.push_back({it, -1, "re", "must be <= 1e10 (got " + num(t.re) + ")"});
+    if (std::isfinite(t.re) && t.re > 1e10) f.push_back({it, -1, "re", "must be <= 1e10 (got " + message_number(t.re) + ")"});
     const std::size_t n = t.alpha.size();
     if (t.cl.size() != n || t.cd.size() != n || (t.has_cm() && t.cm.size() != n) || (t.has_cp_min() && t.cp_min.size() != n))
       continue;
@@ -35,7 +29,7 @@ std::vector<PolarFault> range_faults(const Polar& polar) {
     const auto check = [&](const std::vector<double>& v, const char* field, double lo, double hi, bool lo_checked) {
       for (std::size_t i = 0; i < v.size(); ++i)
         if (std::isfinite(v[i]) && (v[i] > hi || (v[i] < lo && !lo_checked)))
-          f.push_back({it, static_cast<int>(i), field, "must lie within [" + num(lo) + ", " + num(hi) + "] (got " + num(v[i]) + ")"});
+          f.push_back({it, static_cast<int>(i), field, "must lie within [" + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(v[i]) + ")"});
     };
     check(t.cl, "cl", -10.0, 10.0, false);
     check(t.cd, "cd", 0.0, 10.0, true);

@@ -7,14 +7,6 @@
 
 namespace hydrobem::io {
 
-namespace {
-std::string fmt(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.10g", v);
-  return s;
-}
-}  // namespace
-
 CurrentProfile read_profile_table(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
   Problems p;
@@ -38,9 +30,9 @@ CurrentProfile read_profile_table(const std::string& path) {
     }
     if (!prof.height.empty() && !(*z > prof.height.back())) p.add(where, "z_m must be strictly increasing");
     // Physical ranges (README, "Ranges"): heights within the deepest ocean, speeds of any current.
-    if (!(*z >= 0.0 && *z <= 11000.0)) p.add(where, "z_m must lie within [0, 11000] m above the seabed (got " + fmt(*z) + ")");
+    if (!(*z >= 0.0 && *z <= 11000.0)) p.add(where, "z_m must lie within [0, 11000] m above the seabed (got " + message_number(*z) + ")");
     if (*u < 0.0) p.add(where, "speed_mps must be >= 0");
-    else if (*u > 100.0) p.add(where, "speed_mps must be <= 100 (got " + fmt(*u) + ")");
+    else if (*u > 100.0) p.add(where, "speed_mps must be <= 100 (got " + message_number(*u) + ")");
     prof.height.push_back(*z);
     prof.speed.push_back(*u);
   }

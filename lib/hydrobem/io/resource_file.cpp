@@ -7,14 +7,6 @@
 
 namespace hydrobem::io {
 
-namespace {
-std::string fmt(double v) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.10g", v);
-  return s;
-}
-}  // namespace
-
 Resource read_resource_histogram(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
   std::size_t head = 0;
@@ -42,9 +34,9 @@ Resource read_resource_histogram(const std::string& path) {
     const bool hours = lower(h[1]) == "hours";
     const double w_max = hours ? 1e6 : 1.0;
     if (*u < 0.0) p.add(where, "speed_mps must be >= 0");
-    else if (*u > 100.0) p.add(where, "speed_mps must be <= 100 (got " + fmt(*u) + ")");
+    else if (*u > 100.0) p.add(where, "speed_mps must be <= 100 (got " + message_number(*u) + ")");
     if (*w < 0.0) p.add(where, lower(h[1]) + " must be >= 0");
-    else if (*w > w_max) p.add(where, lower(h[1]) + " must be <= " + fmt(w_max) + (hours ? "" : " (a fraction, not a percentage)") + " (got " + fmt(*w) + ")");
+    else if (*w > w_max) p.add(where, lower(h[1]) + " must be <= " + message_number(w_max) + (hours ? "" : " (a fraction, not a percentage)") + " (got " + message_number(*w) + ")");
     r.speed.push_back(*u);
     r.probability.push_back(*w);
     total += *w;
