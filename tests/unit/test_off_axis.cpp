@@ -267,6 +267,31 @@ TEST_CASE("sheared axial flow equals an independent azimuth average of element s
   CHECK(p.unconverged_elements == 0);
 }
 
+TEST_CASE("yaw in sheared flow with Pitt-Peters, odd and even azimuth counts, equals an independent azimuth average",
+          "[off_axis][mirror]") {
+  // solve_off_axis shares the solves of positions psi and -psi when there is no tilt or precone (the inflow
+  // there is the same); the reference solves every position on its own.
+  Rm1 m;
+  m.env.profile.kind = ProfileKind::power_law;
+  m.env.profile.exponent = 7.0;
+  const double H = *m.bf.site.water_depth - *m.bf.site.hub_depth;
+  for (int n : {7, 16}) {
+    for (double yaw_deg : {15.0, -30.0}) {
+      INFO("azimuths " << n << " yaw " << yaw_deg);
+      const double U = 2.0, g = yaw_deg * deg, omega = 6.0 * U / m.rotor.tip_radius;
+      const auto inflow = [&](double r, double psi) {
+        const double u = U * std::pow((H + r * std::cos(psi)) / H, 1.0 / 7.0);
+        return LocalInflow{u * std::cos(g), omega * r + u * std::sin(g) * std::cos(psi)};
+      };
+      const Loads ref = reference_average(m.rotor, m.env.fluid, omega, 0.0, n, inflow, g);
+      BemOptions o;
+      o.azimuths = n;
+      const RotorPerformance p = solve(m.rotor, m.env, {U, omega, 0.0, g, 0.0}, o);
+      check_equals_reference(p, ref, m.rotor.tip_radius);
+    }
+  }
+}
+
 TEST_CASE("yaw without skew correction has no yaw moment and loads the advancing blade more", "[off_axis]") {
   const Rm1 m;
   BemOptions o;

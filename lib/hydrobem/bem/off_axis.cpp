@@ -54,27 +54,51 @@ void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double
 
 }  // namespace
 
-std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                                            const BemOptions& options, double psi, WarmSlot* warm) {
+namespace {
+
+// The elements' local inflow and their states before the skew correction, at blade position ψ.
+struct Position {
+  std::vector<LocalInflow> inflow;
+  std::vector<ElementState> states;
+};
+
+Position solve_position(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
+                        double psi, WarmSlot* warm) {
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
-  const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
-  const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
-  const double cos_psi_w = std::cos(psi - psi_w);
   const ElementFrame unit = element_frame(1.0, psi, rotor.precone, axes);  // the frame is r-independent but for height
   const std::size_t n = rotor.elements.size();
-  std::vector<ElementState> out(n);
+  Position out{std::vector<LocalInflow>(n), std::vector<ElementState>(n)};
   StartingGuesses guess(warm, n);
   for (std::size_t i = 0; i < n; ++i) {
     ElementFrame f = unit;
     f.height *= rotor.elements[i].r;
-    const LocalInflow v = off_axis_inflow(rotor, i, f, env, op, axes);
-    const BladeSection s = section(rotor, i, op.pitch);
-    out[i] = solve_element(s, v, env.fluid, options, guess(i, v));
-    guess.record(i, out[i]);
-    if (options.skew == SkewModel::pitt_peters)
-      correct_skew(s, v, gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid, options.reynolds, out[i]);
+    const LocalInflow v = out.inflow[i] = off_axis_inflow(rotor, i, f, env, op, axes);
+    out.states[i] = solve_element(section(rotor, i, op.pitch), v, env.fluid, options, guess(i, v));
+    guess.record(i, out.states[i]);
   }
   return out;
+}
+
+// The Pitt–Peters correction of a position's states at ψ (model.md §6), in place.
+void correct_position(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
+                      double psi, const std::vector<LocalInflow>& inflow, std::vector<ElementState>& states) {
+  if (options.skew != SkewModel::pitt_peters) return;
+  const FlowAxes axes = flow_axes(op.yaw, op.tilt);
+  const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
+  const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
+  const double cos_psi_w = std::cos(psi - psi_w);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    correct_skew(section(rotor, i, op.pitch), inflow[i], gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid,
+                 options.reynolds, states[i]);
+}
+
+}  // namespace
+
+std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                            const BemOptions& options, double psi, WarmSlot* warm) {
+  Position at = solve_position(rotor, env, op, options, psi, warm);
+  correct_position(rotor, env, op, options, psi, at.inflow, at.states);
+  return std::move(at.states);
 }
 
 double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
@@ -100,7 +124,15 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
                                 const BemOptions& options, WarmStart* warm) {
   const int n = std::max(1, options.azimuths);
-  if (warm) warm->positions.resize(static_cast<std::size_t>(n));
+  // Without tilt and precone an element meets the same local inflow at ψ and −ψ: the cross-flow enters
+  // through cos ψ and the height (for shear) is r cos ψ. Positions n − j then share the solves of
+  // positions j; only their skew corrections differ.
+  const bool mirrored = op.tilt == 0.0 && rotor.precone == 0.0;
+  const int solved = mirrored ? n / 2 + 1 : n;
+  if (warm) warm->positions.resize(static_cast<std::size_t>(solved));
+  std::vector<Position> positions(static_cast<std::size_t>(solved));
+  for (int j = 0; j < solved; ++j)
+    positions[j] = solve_position(rotor, env, op, options, 2.0 * pi * j / n, warm ? &warm->positions[j] : nullptr);
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double cone = std::cos(rotor.precone), sl = std::sin(rotor.precone);
   RotorPerformance p;
@@ -108,7 +140,9 @@ RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, cons
   double margin = std::numeric_limits<double>::infinity();
   for (int j = 0; j < n; ++j) {
     const double psi = 2.0 * pi * j / n;
-    const auto el = solve_elements_at(rotor, env, op, options, psi, warm ? &warm->positions[j] : nullptr);
+    const Position& at = positions[j < solved ? j : n - j];
+    std::vector<ElementState> el = at.states;
+    correct_position(rotor, env, op, options, psi, at.inflow, el);
     const ElementFrame f = element_frame(1.0, psi, rotor.precone, axes);  // unit vectors only
     const auto integral = [&](auto&& g) { return span_integral(rotor, [&](std::size_t i) { return g(i, el[i]); }); };
     // One blade at ψ: F = ∫(p_n n + p_t e_t) dr, M = ∫ r b × (p_n n + p_t e_t) dr (model.md §7 item 7).
