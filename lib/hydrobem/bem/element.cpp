@@ -17,11 +17,14 @@ BladeSection section(const Rotor& rotor, std::size_t i, double pitch) {
 namespace {
 
 // Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17. For
-// e = exp(−x) < 1e-4, acos(e) = π/2 − e − e³/6 − O(e⁵) is the same double and needs no acos.
+// e = exp(−x) < 0.01, acos(e) = π/2 − asin(e) with asin's series to e⁷ (the next term, 35e⁹/1152, is below
+// 1e-19): the same double, without acos.
 inline double prandtl(double x) {
   if (x > 40.0) return 1.0;
   const double e = std::exp(-x);
-  return e < 1e-4 ? 1.0 - (2.0 / pi) * (e + e * e * e / 6.0) : (2.0 / pi) * std::acos(e);
+  if (e >= 0.01) return (2.0 / pi) * std::acos(e);
+  const double e2 = e * e;
+  return 1.0 - (2.0 / pi) * e * (1.0 + e2 * (1.0 / 6.0 + e2 * (3.0 / 40.0 + e2 * (5.0 / 112.0))));
 }
 
 // F = 0 exactly: an element at the tip (or hub) with that loss on carries no load.
@@ -64,6 +67,14 @@ Induction geometric(const BladeSection& s, LocalInflow v, double re, double F) {
   return in;
 }
 
+// atan2(y, x) for y, x > 0 to within 1e-5 rad (Abramowitz & Stegun 4.4.49 on [0, 1], reflected above it).
+inline double atan2_approx(double y, double x) {
+  const bool steep = y > x;
+  const double z = steep ? x / y : y / x, z2 = z * z;
+  const double t = z * (0.9998660 + z2 * (-0.3302995 + z2 * (0.1801410 + z2 * (-0.0851330 + z2 * 0.0208351))));
+  return steep ? 0.5 * pi - t : t;
+}
+
 // Axial induction from k (φ > 0) with the chosen high-induction branch; inline in the residual.
 inline double induction_from(double k, double F, const BemOptions& o) {
   switch (o.high_induction) {
@@ -96,8 +107,14 @@ class Residual {
         tip_x_(o.tip_loss ? s.blades * (s.tip_radius - s.r) / (2.0 * s.r) : -1.0),
         hub_x_(o.hub_loss && s.hub_radius > 0.0 ? s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) : -1.0) {}
 
-  Induction operator()(double phi) const {  // model.md §3
+  Induction operator()(double phi) const {
     Induction in;
+    eval(phi, in);
+    return in;
+  }
+
+  // Writes every field of `in` (model.md §3), so a kept Induction can be reused without a copy.
+  void eval(double phi, Induction& in) const {
     in.phi = phi;
     in.alpha = phi - s_.theta;
     s_.polar->lift_drag(in.alpha, rows_, in.cl, in.cd, hint_);
@@ -122,7 +139,6 @@ class Residual {
       in.a = in.k > 1.0 ? in.k / (in.k - 1.0) : 0.0;
       in.residual = sp * (1.0 - in.k) - cp * (1.0 - in.kp) * inv_lambda_r_;
     }
-    return in;
   }
 
  private:
@@ -183,9 +199,9 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
   int next = 0;
   for (auto& in : recent) in.phi = std::nan("");
   const auto R = [&](double phi) {
-    recent[next] = residual(phi);
+    residual.eval(phi, recent[next]);
     const double value = recent[next].residual;
-    next = (next + 1) % 3;
+    next = next == 2 ? 0 : next + 1;
     return value;
   };
   const auto solved = [&](double lo, double hi, double flo, double fhi) {
@@ -232,13 +248,17 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
   // A warm start must give the root the neighbour's guess gives (where R has several roots, the branch
   // continued from the previous point could be another): its root is the answer when it lies in that
   // guess's first bracket, or in the bracket the guess's search reaches; else that bracket is solved.
-  const double g = guess.neighbour, d = 0.02 * g + 1e-4;
+  const bool deferred = std::isnan(guess.neighbour) && !std::isnan(guess.neighbour_y);
   std::optional<ElementState> warm;
-  if (in_momentum_region(g) && in_momentum_region(guess.warm)) {
+  if (deferred && guess.neighbour_y > 0.0 && guess.neighbour_x > 0.0 && in_momentum_region(guess.warm)) {
     warm = near(guess.warm, guess.warm_spread, true, 6, nullptr);
     if (warm && warm->status != ElementStatus::converged) warm.reset();
-    if (warm && std::fabs(warm->phi - g) <= d) return *warm;
+    // Mostly decided by an approximation of the neighbour's φ (error < 1.2e-5 rad), well inside d ≥ 1e-4.
+    const double approx = atan2_approx(guess.neighbour_y, guess.neighbour_x), margin = 3e-5;
+    if (warm && approx > 1e-4 && std::fabs(warm->phi - approx) <= 0.02 * approx + 1e-4 - margin) return *warm;
   }
+  const double g = deferred ? std::atan2(guess.neighbour_y, guess.neighbour_x) : guess.neighbour, d = 0.02 * g + 1e-4;
+  if (warm && in_momentum_region(g) && std::fabs(warm->phi - g) <= d) return *warm;
   if (in_momentum_region(g))
     if (const auto st = near(g, d, false, 3, warm ? &*warm : nullptr)) return *st;
 
@@ -313,7 +333,10 @@ StartingGuesses::StartingGuesses(WarmSlot* warm, std::size_t elements) : warm_(w
 
 PhiGuess StartingGuesses::operator()(std::size_t i, LocalInflow v) {
   last_ = {};
-  if (i > 0) last_.neighbour = phi_guess_from(neighbour_, v);
+  if (i > 0 && neighbour_.status == ElementStatus::converged) {  // phi_guess_from(neighbour_, v), deferred
+    last_.neighbour_y = v.vx * (1.0 - neighbour_.a);
+    last_.neighbour_x = v.vy * (1.0 + neighbour_.ap);
+  }
   if (!warm_ || warm_->last[i].status != ElementStatus::converged) return last_;
   // Linear extrapolation of φ over the sweep's last two points (a grid row has even steps); from one
   // point, its induction at this point's inflow.

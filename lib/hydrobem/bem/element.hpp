@@ -82,6 +82,8 @@ struct PhiGuess {
   double neighbour = std::nan("");
   double warm = std::nan(""), warm_spread = std::nan("");
   std::size_t alpha_segment = 0;  // where the polar lookups start
+  // Instead of `neighbour`: φ = atan2(neighbour_y, neighbour_x), evaluated only where it decides something.
+  double neighbour_y = std::nan(""), neighbour_x = std::nan("");
 };
 
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
