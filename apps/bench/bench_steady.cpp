@@ -91,12 +91,13 @@ int main(int argc, char** argv) {
       {"RM1 axial grid, 1.05e6 points", rm1, rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --pitch -5:5.49:0.01", 2, 1.05e6},
       {"RM1 yawed grid, 1e5 points (16 azimuths)", rm1, rm1_copy, "--speed 2 --tsr 0.01:10:0.01 --yaw 0.3:30:0.3", 2, 1e5},
   };
-  // Best of three runs; the per-point figure leaves out the start-up (a one-point run of the same file).
+  // Best of three runs (of eleven for runs under a second, whose start-up is a large share); the per-point
+  // figure leaves out the start-up (a one-point run of the same file).
   const auto wall = [](const std::string& exe, const std::string& blade, const std::string& grid, int threads) {
     const std::string cmd =
         exe + " curve '" + blade + "' " + grid + " --threads " + std::to_string(threads) + " -o /dev/null 2>/dev/null";
     double best = 1e300;
-    for (int k = 0; k < 3; ++k) {
+    for (int k = 0; k < (best < 1.0 ? 11 : 3); ++k) {
       const auto t0 = Clock::now();
       if (std::system(cmd.c_str()) != 0) {
         std::printf("  curve run failed: %s\n", cmd.c_str());
@@ -111,7 +112,7 @@ int main(int argc, char** argv) {
     const double start = wall(exe, blade, "--speed 2 --tsr 5", 1);
     std::printf(" %7.3f s (%6.2f us/point, start-up %.3f s)", s, 1e6 * (s - start) / r.points, start);
   };
-  std::printf("hydrobem curve, wall time, best of 3 (%s)\n", reference.empty() ? "this build" : "this build | reference");
+  std::printf("hydrobem curve, wall time, best of 3 or 11 (%s)\n", reference.empty() ? "this build" : "this build | reference");
   for (const Run& r : runs) {
     std::printf("  %-42s %d thread%s:", r.label, r.threads, r.threads > 1 ? "s" : " ");
     figures(cli.string(), r.blade, r);
