@@ -134,12 +134,6 @@ void append_cell(std::string& row, double v) {
   if (!std::isnan(v)) io::append_number(row, v);
 }
 
-LoadedRotor load_rotor(const std::string& path) {
-  LoadedRotor out{io::read_blade_file(path), {}};
-  out.rotor = make_rotor(out.file.blade);
-  return out;
-}
-
 void RotorFlags::add_to(CLI::App& app) {
   command_ = "hydrobem " + app.get_name();
   app.add_option("--elements", elements,

@@ -44,7 +44,6 @@ struct LoadedRotor {
   io::BladeFile file;
   Rotor rotor;
 };
-LoadedRotor load_rotor(const std::string& path);
 
 // --elements N[:uniform|cosine] | stations, on every command that solves: overrides the blade file's
 // "elements" (model.md §2). load() reads the blade file, applies the flag and builds the rotor; when

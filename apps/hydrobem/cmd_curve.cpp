@@ -31,20 +31,11 @@ struct CurveArgs {
 
 // The columns of a row, in CSV order; the first 16 are always finite.
 std::vector<Column> columns() {
-  return {{"speed_mps", "speed", "m/s", 4},  {"tsr", "tsr", "-", 4},
-          {"rpm", "rpm", "rpm", 5},          {"pitch_deg", "pitch", "deg", 4},
-          {"yaw_deg", "yaw", "deg", 4},      {"cp", "cp", "-", 4},
-          {"ct", "ct", "-", 4},              {"cq", "cq", "-", 4},
-          {"power_W", "power", "W", 5},      {"thrust_N", "thrust", "N", 5},
-          {"torque_Nm", "torque", "N m", 5}, {"fy_N", "fy", "N", 4},
-          {"fz_N", "fz", "N", 4},            {"tilt_moment_Nm", "tilt_moment", "N m", 4},
-          {"yaw_moment_Nm", "yaw_moment", "N m", 4},
-          {"root_flap_moment_range_Nm", "root_flap_moment_range", "N m", 4},
-          {"min_cavitation_margin", "min_cavitation_margin", "-", 4},
-          {"cavitating", "cavitating", "", 0},
-          {"converged", "converged", "", 0},
-          {"unconverged_elements", "unconverged_elements", "", 0},
-          {"tilt_deg", "tilt", "deg", 4}};
+  return {{"speed_mps", 4}, {"tsr", 4}, {"rpm", 5}, {"pitch_deg", 4}, {"yaw_deg", 4}, {"cp", 4}, {"ct", 4},
+          {"cq", 4}, {"power_W", 5}, {"thrust_N", 5}, {"torque_Nm", 5}, {"fy_N", 4}, {"fz_N", 4},
+          {"tilt_moment_Nm", 4}, {"yaw_moment_Nm", 4}, {"root_flap_moment_range_Nm", 4},
+          {"min_cavitation_margin", 4}, {"cavitating", 0}, {"converged", 0}, {"unconverged_elements", 0},
+          {"tilt_deg", 4}};
 }
 
 // The grid, fastest index last: speed, TSR/rpm, pitch, yaw, tilt.

@@ -32,22 +32,9 @@ constexpr std::size_t induction_derived[] = {1, 2, 3, 4, 5, 6, 7, 11, 13, 14, 15
 
 // The columns of a row, in CSV order.
 std::vector<Column> columns() {
-  return {{"r_m", "r", "m", 5},
-          {"a", "a", "-", 4},
-          {"ap", "ap", "-", 4},
-          {"phi_deg", "phi", "deg", 4},
-          {"alpha_deg", "alpha", "deg", 4},
-          {"cl", "cl", "-", 4},
-          {"cd", "cd", "-", 4},
-          {"re", "re", "-", 4},
-          {"F", "F", "-", 4},
-          {"normal_force_Npm", "normal_force", "N/m", 5},
-          {"tangential_force_Npm", "tangential_force", "N/m", 5},
-          {"inflow_speed_mps", "inflow_speed", "m/s", 4},
-          {"converged", "converged", "", 0},
-          {"sigma", "sigma", "-", 4},
-          {"cp_min", "cp_min", "-", 4},
-          {"cavitation_margin", "cavitation_margin", "-", 4}};
+  return {{"r_m", 5}, {"a", 4}, {"ap", 4}, {"phi_deg", 4}, {"alpha_deg", 4}, {"cl", 4}, {"cd", 4}, {"re", 4},
+          {"F", 4}, {"normal_force_Npm", 5}, {"tangential_force_Npm", 5}, {"inflow_speed_mps", 4},
+          {"converged", 0}, {"sigma", 4}, {"cp_min", 4}, {"cavitation_margin", 4}};
 }
 
 int run(const LoadsArgs& a) {

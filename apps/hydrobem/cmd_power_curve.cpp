@@ -57,20 +57,9 @@ Resource parse_resource(const std::string& text) {
 
 // The columns of a row, in CSV order; the first 9 are always finite.
 std::vector<Column> columns() {
-  return {{"speed_mps", "speed", "m/s", 4},
-          {"rpm", "rpm", "rpm", 5},
-          {"tsr", "tsr", "-", 4},
-          {"pitch_deg", "pitch", "deg", 4},
-          {"power_W", "power", "W", 5},
-          {"thrust_N", "thrust", "N", 5},
-          {"torque_Nm", "torque", "N m", 5},
-          {"cp", "cp", "-", 4},
-          {"ct", "ct", "-", 4},
-          {"min_cavitation_margin", "min_cavitation_margin", "-", 4},
-          {"region", "region", "", 0},
-          {"limits_held", "limits_held", "", 0},
-          {"shaft_power_W", "shaft_power", "W", 5},
-          {"converged", "converged", "", 0}};
+  return {{"speed_mps", 4}, {"rpm", 5}, {"tsr", 4}, {"pitch_deg", 4}, {"power_W", 5}, {"thrust_N", 5},
+          {"torque_Nm", 5}, {"cp", 4}, {"ct", 4}, {"min_cavitation_margin", 4}, {"region", 0},
+          {"limits_held", 0}, {"shaft_power_W", 5}, {"converged", 0}};
 }
 
 int run(const PowerCurveArgs& a) {

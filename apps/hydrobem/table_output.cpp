@@ -12,6 +12,24 @@
 
 namespace hydrobem::cli {
 
+Column::Column(std::string n, int d) : name(std::move(n)), label(name), digits(d) {
+  static const std::pair<const char*, const char*> suffixes[] = {
+      {"_mps", "m/s"}, {"_deg", "deg"}, {"_Npm", "N/m"}, {"_Nm", "N m"}, {"_W", "W"}, {"_N", "N"}, {"_m", "m"}};
+  if (name == "rpm") {
+    unit = "rpm";
+    return;
+  }
+  for (const auto& [suffix, u] : suffixes) {
+    const std::string_view sv(suffix);
+    if (name.size() > sv.size() && name.compare(name.size() - sv.size(), sv.size(), sv) == 0) {
+      label = name.substr(0, name.size() - sv.size());
+      unit = u;
+      return;
+    }
+  }
+  unit = digits == 0 ? "" : "-";
+}
+
 void OutputFlags::add_to(CLI::App& app) {
   app.add_option("--format", format, "Output format: table (aligned, units in the header) or csv (full precision); "
                                      "default table on a terminal, csv otherwise")

@@ -11,7 +11,11 @@
 namespace hydrobem::cli {
 
 struct Column {
-  std::string name;  // the CSV name, e.g. "power_W"; --columns takes these
+  // The label and unit follow from the CSV name's SI suffix ("power_W": power [W]; "rpm": rpm [rpm]);
+  // a name without one is dimensionless ([-]), or a flag or count (no unit) when digits is 0.
+  Column(std::string name, int digits);
+
+  std::string name;   // the CSV name, e.g. "power_W"; --columns takes these
   std::string label;  // the table's name, e.g. "power"
   std::string unit;   // shown as "[unit]" under the label; "" for flags and counts
   int digits = 0;     // significant digits in the table; 0: an integer (flag, count, index)

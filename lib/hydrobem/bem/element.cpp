@@ -248,16 +248,15 @@ ElementState solve_at(const BladeSection& s, LocalInflow v, const Fluid& fluid, 
   // A warm start must give the root the neighbour's guess gives (where R has several roots, the branch
   // continued from the previous point could be another): its root is the answer when it lies in that
   // guess's first bracket, or in the bracket the guess's search reaches; else that bracket is solved.
-  const bool deferred = std::isnan(guess.neighbour) && !std::isnan(guess.neighbour_y);
   std::optional<ElementState> warm;
-  if (deferred && guess.neighbour_y > 0.0 && guess.neighbour_x > 0.0 && in_momentum_region(guess.warm)) {
+  if (guess.neighbour_y > 0.0 && guess.neighbour_x > 0.0 && in_momentum_region(guess.warm)) {
     warm = near(guess.warm, guess.warm_spread, true, 6, nullptr);
     if (warm && warm->status != ElementStatus::converged) warm.reset();
     // Mostly decided by an approximation of the neighbour's φ (error < 1.2e-5 rad), well inside d ≥ 1e-4.
     const double approx = atan2_approx(guess.neighbour_y, guess.neighbour_x), margin = 3e-5;
     if (warm && approx > 1e-4 && std::fabs(warm->phi - approx) <= 0.02 * approx + 1e-4 - margin) return *warm;
   }
-  const double g = deferred ? std::atan2(guess.neighbour_y, guess.neighbour_x) : guess.neighbour, d = 0.02 * g + 1e-4;
+  const double g = std::atan2(guess.neighbour_y, guess.neighbour_x), d = 0.02 * g + 1e-4;  // NaN: no neighbour
   if (warm && in_momentum_region(g) && std::fabs(warm->phi - g) <= d) return *warm;
   if (in_momentum_region(g))
     if (const auto st = near(g, d, false, 3, warm ? &*warm : nullptr)) return *st;
@@ -311,7 +310,7 @@ ElementState solve_element(const BladeSection& s, LocalInflow v, const Fluid& fl
   for (int repeat = 0; repeat < 30; ++repeat) {
     const double re = reynolds(s, st.inflow_speed, fluid);
     if (std::fabs(re - st.re) <= 1e-10 * re) return st;
-    st = solve_at(s, v, fluid, o, PhiGuess{st.phi, st.phi, 1e-4 * st.phi + 1e-9}, re);
+    st = solve_at(s, v, fluid, o, PhiGuess{std::sin(st.phi), std::cos(st.phi), st.phi, 1e-4 * st.phi + 1e-9}, re);
     if (st.status != ElementStatus::converged) return st;
   }
   st.status = ElementStatus::reynolds_unconverged;
@@ -333,7 +332,7 @@ StartingGuesses::StartingGuesses(WarmSlot* warm, std::size_t elements) : warm_(w
 
 PhiGuess StartingGuesses::operator()(std::size_t i, LocalInflow v) {
   last_ = {};
-  if (i > 0 && neighbour_.status == ElementStatus::converged) {  // phi_guess_from(neighbour_, v), deferred
+  if (i > 0 && neighbour_.status == ElementStatus::converged) {  // phi_guess_from(neighbour_, v), unevaluated
     last_.neighbour_y = v.vx * (1.0 - neighbour_.a);
     last_.neighbour_x = v.vy * (1.0 + neighbour_.ap);
   }

@@ -74,16 +74,15 @@ double axial_induction(double k, double F, const BemOptions& o);
 // Ning's residual and the induction at a trial φ (model.md §3), polar looked up at Reynolds number re.
 Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o);
 
-// Where an element solve starts (rad). `neighbour`: φ from the inner neighbour's solution, whose first
-// bracket spans ±(2 % + 1e-4); `warm`: φ from the same element at the previous, nearby operating point,
-// first bracket ±warm_spread, accepted only when it lands inside the neighbour's first bracket. A guess
-// only changes where the search starts; Ning's brackets remain the fallback (model.md §3).
+// Where an element solve starts (rad). The neighbour's guess φ = atan2(neighbour_y, neighbour_x) (the inner
+// neighbour's solution at this element's inflow; its first bracket spans ±(2 % + 1e-4), and atan2 is
+// evaluated only where it decides something); `warm`: φ from the same element at the previous, nearby
+// operating point, first bracket ±warm_spread, accepted only where the neighbour's search would reach the
+// same root. A guess only changes where the search starts; Ning's brackets remain the fallback (model.md §3).
 struct PhiGuess {
-  double neighbour = std::nan("");
+  double neighbour_y = std::nan(""), neighbour_x = std::nan("");
   double warm = std::nan(""), warm_spread = std::nan("");
   std::size_t alpha_segment = 0;  // where the polar lookups start
-  // Instead of `neighbour`: φ = atan2(neighbour_y, neighbour_x), evaluated only where it decides something.
-  double neighbour_y = std::nan(""), neighbour_x = std::nan("");
 };
 
 // Solve R(φ) = 0 (Brent, Ning's brackets) and return the loads at the solution. The Reynolds number
