@@ -1,5 +1,7 @@
 #include "cli_run.hpp"
 
+#include "../support/input_files.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,15 +13,6 @@
 namespace hydrobem::test {
 
 namespace fs = std::filesystem;
-
-namespace {
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
 
 std::string temp_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("hydrobem-test-" + std::to_string(::getpid())) / name;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "../support/input_files.hpp"
 #include "cli_run.hpp"
 
 using namespace hydrobem::test;
@@ -50,13 +51,6 @@ std::vector<Token> tokens(const std::string& line) {
 }
 
 double number(const std::string& s) { return s.empty() || s == "-" ? std::nan("") : std::stod(s); }
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 
