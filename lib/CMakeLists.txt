@@ -1,5 +1,5 @@
 # One target per layer, dependencies pointing one way (style.md):
-# core ← polar, geometry ← inflow ← bem ← control ← io ← apps.
+# core ← polar, geometry ← inflow ← bem ← control, unsteady ← io ← apps.
 find_package(Threads REQUIRED)  # io runs XFoil processes from a pool of std::threads
 function(hydrobem_layer name)
   cmake_parse_arguments(L "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
@@ -18,9 +18,10 @@ hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resour
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
                hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
+hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
-               DEPS hydrobem::control nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)
+               DEPS hydrobem::control hydrobem::unsteady nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

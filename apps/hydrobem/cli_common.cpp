@@ -90,14 +90,14 @@ void InflowFlags::add_to(CLI::App& app) {
   app.add_option("--hub-depth", hub_depth, "Hub depth below the mean free surface (m); overrides the blade file");
   app.add_option("--water-depth", water_depth, "Water depth (m); overrides the blade file");
   app.add_option("--azimuths", azimuths, "Blade positions averaged in off-axis flow (model.md §6)")->default_str("16");
-  app.add_option("--skew", skew, "Skewed-wake correction")->check(CLI::IsMember({"pitt-peters", "none"}))->default_str("pitt-peters");
+  app.add_option("--skew", skew, "Skewed-wake correction: pitt-peters (K = 15pi/32), glauert (K = 1, the seed thesis' form), none")->check(CLI::IsMember({"pitt-peters", "glauert", "none"}))->default_str("pitt-peters");
   app.add_option("--cavitation-sf", cavitation_sf, "Cavitation safety factor SF >= 1 (model.md §5)")->default_str("1");
 }
 
 void InflowFlags::apply(BemOptions& o) const {
   if (azimuths < 1 || azimuths > 3600) bad("--azimuths", "must lie within [1, 3600] (got " + std::to_string(azimuths) + ")");
   o.azimuths = azimuths;
-  o.skew = skew == "none" ? SkewModel::none : SkewModel::pitt_peters;
+  o.skew = skew == "none" ? SkewModel::none : skew == "glauert" ? SkewModel::glauert : SkewModel::pitt_peters;
   if (cavitation_sf) {
     require_range(*cavitation_sf, "--cavitation-sf", 1.0, 100.0);
     o.cavitation_safety_factor = *cavitation_sf;

@@ -13,8 +13,16 @@ namespace hydrobem {
 
 namespace {
 inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-constexpr double pitt_peters_k = 15.0 * pi / 32.0;  // model.md §6
 }  // namespace
+
+double skew_factor(SkewModel skew) {
+  switch (skew) {
+    case SkewModel::pitt_peters: return 15.0 * pi / 32.0;  // model.md §6
+    case SkewModel::glauert: return 1.0;                   // model.md §7 item 6, the thesis' form
+    case SkewModel::none: return 0.0;
+  }
+  return 0.0;
+}
 
 FlowAxes flow_axes(double yaw, double tilt) {
   const double cg = std::cos(yaw), sg = std::sin(yaw), ct = std::cos(tilt), st = std::sin(tilt);
@@ -39,13 +47,13 @@ LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFram
 
 namespace {
 
-// Pitt–Peters skewed-wake correction of one element's axial induction (model.md §6).
+// Skewed-wake correction (Pitt–Peters or Glauert) of one element's axial induction (model.md §6).
 // cos_psi_w = cos(ψ − ψ_w), ψ_w the azimuth of the downwind-most side.
-void correct_skew(const BladeSection& s, LocalInflow v, double gamma_eff, double cos_psi_w, double R,
+void correct_skew(const BladeSection& s, LocalInflow v, double K, double gamma_eff, double cos_psi_w, double R,
                   const Fluid& fluid, ReynoldsBasis basis, ElementState& st) {
   if (st.status != ElementStatus::converged || gamma_eff == 0.0) return;
   const double chi = std::min((1.0 + 0.6 * st.a) * gamma_eff, 0.5 * pi);
-  const double a = st.a * (1.0 + pitt_peters_k * (s.r / R) * std::tan(0.5 * chi) * cos_psi_w);
+  const double a = st.a * (1.0 + K * (s.r / R) * std::tan(0.5 * chi) * cos_psi_w);
   ElementState corrected = element_loads(s, v, a, st.ap, fluid, basis, st.alpha_segment);
   corrected.F = st.F;
   corrected.status = st.status;
@@ -79,16 +87,16 @@ Position solve_position(const Rotor& rotor, const Environment& env, const Operat
   return out;
 }
 
-// The Pitt–Peters correction of a position's states at ψ (model.md §6), in place.
+// The skewed-wake correction of a position's states at ψ (model.md §6), in place.
 void correct_position(const Rotor& rotor, const Environment& env, const OperatingPoint& op, const BemOptions& options,
                       double psi, const std::vector<LocalInflow>& inflow, std::vector<ElementState>& states) {
-  if (options.skew != SkewModel::pitt_peters) return;
+  if (options.skew == SkewModel::none) return;
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double gamma_eff = std::acos(std::clamp(axes.d[0], -1.0, 1.0));
   const double psi_w = std::atan2(-axes.d[1], axes.d[2]);  // in-plane current points to e_r(ψ_w)
   const double cos_psi_w = std::cos(psi - psi_w);
   for (std::size_t i = 0; i < states.size(); ++i)
-    correct_skew(section(rotor, i, op.pitch), inflow[i], gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid,
+    correct_skew(section(rotor, i, op.pitch), inflow[i], skew_factor(options.skew), gamma_eff, cos_psi_w, rotor.tip_radius, env.fluid,
                  options.reynolds, states[i]);
 }
 

@@ -4,7 +4,12 @@
 namespace hydrobem {
 
 enum class HighInduction { buhl, spera, none };
-enum class SkewModel { pitt_peters, none };  // model.md §6
+// Skewed-wake correction (model.md §6, §7 item 6): Pitt–Peters K = 15π/32, or K = 1 (Glauert, the seed
+// thesis' form), or none.
+enum class SkewModel { pitt_peters, glauert, none };
+
+// K of the skewed-wake correction a(r, ψ) = a_0 [1 + K (r/R) tan(χ/2) cos(ψ − ψ_w)]; 0 for none.
+double skew_factor(SkewModel skew);
 // Speed the Reynolds number of a polar lookup is based on (model.md §3): the undisturbed relative speed
 // √(Vx² + Vy²) (CCBlade's default), or the induced W (AeroDyn's), found as a fixed point.
 enum class ReynoldsBasis { undisturbed, induced };

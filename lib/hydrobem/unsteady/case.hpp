@@ -1,0 +1,45 @@
+#pragma once
+// A validated unsteady simulation (model.md §7): the rotor, the water, the model switches, the time
+// settings and what is prescribed in time. The io layer reads it from a case file.
+#include <array>
+#include <optional>
+
+#include "hydrobem/bem/options.hpp"
+#include "hydrobem/core/schedule.hpp"
+#include "hydrobem/geometry/rotor.hpp"
+#include "hydrobem/inflow/environment.hpp"
+#include "hydrobem/unsteady/body_motion.hpp"
+#include "hydrobem/unsteady/rotor_speed.hpp"
+
+namespace hydrobem {
+
+enum class InitialWake { zero, steady };
+
+struct TimeSettings {
+  double step = 0.01;       // Δt (s)
+  double duration = 10.0;   // s; the run has round(duration / step) steps
+  int output_every = 1;     // a series row every this many steps
+};
+
+struct SimulationCase {
+  Rotor rotor;
+  Environment env;
+  // high_induction (spera | none), skew (pitt_peters | glauert | none), tip/hub loss, wake rotation,
+  // drag in induction, Reynolds basis, cavitation safety factor: the same switches as the steady solver.
+  BemOptions options;
+  TimeSettings time;
+  int azimuths = 36;  // mesh nodes per radius
+  InitialWake initial_wake = InitialWake::steady;
+  bool dynamic_wake = true;
+  Schedule rotor_speed = Schedule::constant(0.0);  // Ω (rad/s), unused when rotor_dof is set
+  Schedule pitch = Schedule::constant(0.0);        // rad
+  Schedule current_speed = Schedule::constant(2.0);// m/s at the hub, undisturbed
+  Schedule yaw = Schedule::constant(0.0);          // rad
+  Schedule tilt = Schedule::constant(0.0);         // rad
+  std::optional<RotorDof> rotor_dof;
+  std::optional<double> rotor_inertia;  // kg m², for the gyroscopic channel (rotor_dof's when set)
+  BodyMotion body_motion;
+  std::optional<std::array<double, 2>> summary_window;  // s; default the last 25 % of the run
+};
+
+}  // namespace hydrobem
