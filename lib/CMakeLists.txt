@@ -18,10 +18,12 @@ hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resour
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
                hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
-hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
+hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unsteady/channels.cpp
+               hydrobem/unsteady/simulation.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
+               hydrobem/io/profile_spec.cpp hydrobem/io/motion_table.cpp hydrobem/io/simulation_case.cpp
                DEPS hydrobem::control hydrobem::unsteady nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

@@ -357,19 +357,26 @@ void StartingGuesses::record(std::size_t i, const ElementState& state) {
   }
 }
 
-ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
-                           ReynoldsBasis basis, std::size_t alpha_segment) {
+ElementState loads_at(const BladeSection& s, LocalInflow v, LocalInflow rel, const Fluid& fluid, ReynoldsBasis basis,
+                      std::size_t alpha_segment) {
   Induction in;
-  in.a = a;
-  in.ap = ap;
-  const double wx = v.vx * (1.0 - a), wy = v.vy * (1.0 + ap), w = std::sqrt(wx * wx + wy * wy);
+  const double wx = rel.vx, wy = rel.vy, w = std::sqrt(wx * wx + wy * wy);
   in.phi = std::atan2(wx, wy);
   if (w > 0.0) in.sin_phi = wx / w, in.cos_phi = wy / w;  // φ's sine and cosine, without evaluating them
   in.alpha = in.phi - s.theta;
   const double re = reynolds(s, basis == ReynoldsBasis::induced ? w : std::sqrt(v.vx * v.vx + v.vy * v.vy), fluid);
   in.alpha_segment = alpha_segment;
   s.polar->lift_drag(in.alpha, s.polar->rows(re), in.cl, in.cd, in.alpha_segment);
-  return state_from(s, v, in, re, fluid, ElementStatus::converged);
+  // state_from's W is vx(1 − a), vy(1 + a') with a = a' = 0: the relative velocity itself.
+  return state_from(s, rel, in, re, fluid, ElementStatus::converged);
+}
+
+ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,
+                           ReynoldsBasis basis, std::size_t alpha_segment) {
+  ElementState st = loads_at(s, v, {v.vx * (1.0 - a), v.vy * (1.0 + ap)}, fluid, basis, alpha_segment);
+  st.a = a;
+  st.ap = ap;
+  return st;
 }
 
 }  // namespace hydrobem

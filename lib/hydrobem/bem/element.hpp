@@ -120,6 +120,12 @@ class StartingGuesses {
   double last_error_ = std::nan("");
 };
 
+// Loads at a given relative velocity `w` (vx, vy already including any induced velocity; no solve): φ, α,
+// cl, cd and N', T' (model.md §3, §7 item 3). `v`: the undisturbed local inflow, for the Reynolds number of
+// ReynoldsBasis::undisturbed; a and ap are left 0. `alpha_segment`: where the polar lookup starts.
+ElementState loads_at(const BladeSection& s, LocalInflow v, LocalInflow w, const Fluid& fluid,
+                      ReynoldsBasis basis = ReynoldsBasis::undisturbed, std::size_t alpha_segment = 0);
+
 // Loads from given induction factors (no solve): the skewed-wake correction (§6) and tests use this.
 // Re from the undisturbed speed, or from the induced W these factors give (ReynoldsBasis::induced).
 // `alpha_segment`: where the polar lookup starts (a hint, e.g. the solved state's).

@@ -42,7 +42,7 @@ LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFram
   const double r = rotor.elements[i].r;
   const double u = op.speed * speed_ratio(env.profile, env.site, f.height);
   const double v0[3] = {u * axes.d[0], u * axes.d[1], u * axes.d[2]};
-  return {dot(v0, f.n), op.omega * r * std::cos(rotor.precone) - dot(v0, f.et)};
+  return local_inflow(v0, f, op.omega * r * std::cos(rotor.precone));
 }
 
 namespace {
@@ -129,6 +129,25 @@ double min_cavitation_margin(const Rotor& rotor, const Environment& env, const O
   return std::isinf(m) ? std::nan("") : m;
 }
 
+BladeLoads blade_loads(const Rotor& rotor, const ElementFrame& f, const std::vector<ElementState>& el) {
+  const double cone = std::cos(rotor.precone), sl = std::sin(rotor.precone);
+  const auto integral = [&](auto&& g) { return span_integral(rotor, [&](std::size_t i) { return g(rotor.elements[i].r, el[i]); }); };
+  BladeLoads b;
+  b.thrust = integral([&](double, const ElementState& s) { return s.normal_force * f.n[0]; });
+  b.fy = integral([&](double, const ElementState& s) { return s.normal_force * f.n[1] + s.tangential_force * f.et[1]; });
+  b.fz = integral([&](double, const ElementState& s) { return s.normal_force * f.n[2] + s.tangential_force * f.et[2]; });
+  b.torque = integral([&](double r, const ElementState& s) { return r * s.tangential_force * cone; });
+  b.tilt_moment = integral([&](double r, const ElementState& s) {
+    return r * (s.normal_force * f.er[2] - s.tangential_force * sl * f.er[1]);
+  });
+  b.yaw_moment = integral([&](double r, const ElementState& s) {
+    return r * (-s.normal_force * f.er[1] - s.tangential_force * sl * f.er[2]);
+  });
+  b.root_flap = integral([&](double r, const ElementState& s) { return s.normal_force * (r - rotor.hub_radius); });
+  b.root_edge = integral([&](double r, const ElementState& s) { return s.tangential_force * (r - rotor.hub_radius); });
+  return b;
+}
+
 RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
                                 const BemOptions& options, WarmStart* warm) {
   const int n = std::max(1, options.azimuths);
@@ -142,7 +161,6 @@ RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, cons
   for (int j = 0; j < solved; ++j)
     positions[j] = solve_position(rotor, env, op, options, 2.0 * pi * j / n, warm ? &warm->positions[j] : nullptr);
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
-  const double cone = std::cos(rotor.precone), sl = std::sin(rotor.precone);
   RotorPerformance p;
   double flap_min = std::numeric_limits<double>::infinity(), flap_max = -flap_min;
   double margin = std::numeric_limits<double>::infinity();
@@ -151,22 +169,11 @@ RotorPerformance solve_off_axis(const Rotor& rotor, const Environment& env, cons
     const Position& at = positions[j < solved ? j : n - j];
     std::vector<ElementState> el = at.states;
     correct_position(rotor, env, op, options, psi, at.inflow, el);
-    const ElementFrame f = element_frame(1.0, psi, rotor.precone, axes);  // unit vectors only
-    const auto integral = [&](auto&& g) { return span_integral(rotor, [&](std::size_t i) { return g(i, el[i]); }); };
-    // One blade at ψ: F = ∫(p_n n + p_t e_t) dr, M = ∫ r b × (p_n n + p_t e_t) dr (model.md §7 item 7).
-    p.thrust += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[0]; });
-    p.fy += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[1] + s.tangential_force * f.et[1]; });
-    p.fz += integral([&](std::size_t, const ElementState& s) { return s.normal_force * f.n[2] + s.tangential_force * f.et[2]; });
-    p.torque += integral([&](std::size_t i, const ElementState& s) { return rotor.elements[i].r * s.tangential_force * cone; });
-    p.tilt_moment += integral([&](std::size_t i, const ElementState& s) {
-      return rotor.elements[i].r * (s.normal_force * f.er[2] - s.tangential_force * sl * f.er[1]);
-    });
-    p.yaw_moment += integral([&](std::size_t i, const ElementState& s) {
-      return rotor.elements[i].r * (-s.normal_force * f.er[1] - s.tangential_force * sl * f.er[2]);
-    });
-    const double flap = integral([&](std::size_t i, const ElementState& s) { return s.normal_force * (rotor.elements[i].r - rotor.hub_radius); });
-    flap_min = std::min(flap_min, flap);
-    flap_max = std::max(flap_max, flap);
+    const BladeLoads b = blade_loads(rotor, element_frame(1.0, psi, rotor.precone, axes), el);
+    p.thrust += b.thrust, p.fy += b.fy, p.fz += b.fz;
+    p.torque += b.torque, p.tilt_moment += b.tilt_moment, p.yaw_moment += b.yaw_moment;
+    flap_min = std::min(flap_min, b.root_flap);
+    flap_max = std::max(flap_max, b.root_flap);
     for (const auto& s : el) p.unconverged_elements += s.converged() ? 0 : 1;
     const double m = min_cavitation_margin(rotor, env, op, el, psi, options.cavitation_safety_factor);
     margin = std::isnan(m) || std::isnan(margin) ? std::nan("") : std::min(margin, m);

@@ -26,9 +26,26 @@ FlowAxes flow_axes(double yaw, double tilt);
 
 ElementFrame element_frame(double r, double psi, double precone, const FlowAxes& axes);
 
+// Local inflow of an element in frame f from the undisturbed velocity v0 there (rotor frame, m/s) and the
+// blade speed Ωr cos Λ: v0 projected on n and −e_t (model.md §6, §7 item 3).
+inline LocalInflow local_inflow(const double v0[3], const ElementFrame& f, double blade_speed) {
+  return {v0[0] * f.n[0] + v0[1] * f.n[1] + v0[2] * f.n[2], blade_speed - (v0[0] * f.et[0] + v0[1] * f.et[1] + v0[2] * f.et[2])};
+}
+
 // Local inflow of one element at azimuth ψ: the sheared current projected on n and −e_t, plus Ωr cos Λ.
 LocalInflow off_axis_inflow(const Rotor& rotor, std::size_t i, const ElementFrame& f, const Environment& env,
                             const OperatingPoint& op, const FlowAxes& axes);
+
+// One blade's loads about the hub, from its element states at blade position ψ (model.md §7 item 7):
+// F = ∫(p_n n + p_t e_t) dr, M = ∫ r b × (p_n n + p_t e_t) dr, and its root bending moments.
+struct BladeLoads {
+  double thrust = 0.0, fy = 0.0, fz = 0.0;                 // N, rotor frame
+  double torque = 0.0, tilt_moment = 0.0, yaw_moment = 0.0;  // N m
+  double root_flap = 0.0;  // ∫ p_n (r − R_hub) dr (N m), bending downstream
+  double root_edge = 0.0;  // ∫ p_t (r − R_hub) dr (N m), in the driving direction
+};
+// `unit`: element_frame(1, ψ, precone, axes) (its unit vectors only).
+BladeLoads blade_loads(const Rotor& rotor, const ElementFrame& unit, const std::vector<ElementState>& elements);
 
 // Smallest cavitation margin σ + SF·cp_min over the elements of blade position ψ, at each element's
 // depth there (model.md §5); NaN when the site has no hub depth, a polar has no cp_min at that α, or no

@@ -1,0 +1,35 @@
+#pragma once
+// The time loop (model.md §7): outputs at t_0, then advance and outputs step after step, rows streamed
+// to the caller and the summary (issue 7) collected on the way in constant memory.
+#include <cstddef>
+#include <functional>
+
+#include "hydrobem/bem/solve.hpp"
+#include "hydrobem/unsteady/case.hpp"
+#include "hydrobem/unsteady/channels.hpp"
+#include "hydrobem/unsteady/summary.hpp"
+
+namespace hydrobem {
+
+struct RunHooks {
+  std::function<void(const Outputs&)> row;                   // every time.output_every steps, from step 0
+  std::function<void(long done, long total)> progress;       // every few hundred steps
+};
+
+SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks = {});
+
+// Number of steps of the run.
+long step_count(const TimeSettings& t);
+
+// The steady solution (model.md §3, §6) at the conditions prescribed at time t, with the case's model
+// switches, at rotor speed omega.
+RotorPerformance steady_at(const SimulationCase& c, double t, double omega);
+
+// A free rotor's steady speed at the conditions of time t: the first Ω, counted up from standstill, at
+// which the aerodynamic torque falls to the generator's (NaN when there is none below λ = 20).
+double free_rotor_equilibrium(const SimulationCase& c, double t);
+
+// The times in (0, duration) at which a schedule changes value (a step, or the end of a ramp), merged.
+std::vector<EventSummary> schedule_events(const SimulationCase& c);
+
+}  // namespace hydrobem

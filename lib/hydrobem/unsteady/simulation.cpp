@@ -1,0 +1,405 @@
+#include "hydrobem/unsteady/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hydrobem/bem/cavitation.hpp"
+#include "hydrobem/bem/integrate.hpp"
+#include "hydrobem/bem/off_axis.hpp"
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/unsteady/oye_filter.hpp"
+
+namespace hydrobem {
+
+Inputs inputs_at(const SimulationCase& c, double t) {
+  Inputs in;
+  in.time = t;
+  in.omega = c.rotor_speed.at(t);
+  in.pitch = c.pitch.at(t);
+  in.speed = c.current_speed.at(t);
+  in.yaw = c.yaw.at(t);
+  in.tilt = c.tilt.at(t);
+  in.body = body_kinematics(c.body_motion, t);
+  return in;
+}
+
+Parameters make_parameters(const SimulationCase& c) {
+  Parameters p;
+  p.sim = &c;
+  const Rotor& rotor = c.rotor;
+  p.radii = rotor.elements.size();
+  p.azimuths = static_cast<std::size_t>(std::max(1, c.azimuths));
+  p.cos_cone = std::cos(rotor.precone);
+  p.sin_cone = std::sin(rotor.precone);
+  for (std::size_t j = 0; j < p.azimuths; ++j) {
+    const double psi = 2.0 * pi * static_cast<double>(j) / static_cast<double>(p.azimuths);
+    p.cos_psi.push_back(std::cos(psi));
+    p.sin_psi.push_back(std::sin(psi));
+  }
+  // The trapezoid's weight of each element (zero load at hub and tip, model.md §3).
+  for (std::size_t i = 0; i < p.radii; ++i)
+    p.span_weight.push_back(span_integral(rotor, [&](std::size_t k) { return k == i ? 1.0 : 0.0; }));
+  double total = 0.0;
+  for (std::size_t i = 0; i < p.radii; ++i) total += rotor.elements[i].r * p.span_weight[i];
+  for (std::size_t i = 0; i < p.radii; ++i) {
+    p.area_weight.push_back(total > 0.0 ? rotor.elements[i].r * p.span_weight[i] / total : 0.0);
+    p.tau2_ratio.push_back(oye_tau2_ratio(rotor.elements[i].r / rotor.tip_radius));
+  }
+  return p;
+}
+
+Workspace make_workspace(const Parameters& p) {
+  Workspace ws;
+  const std::size_t n = p.radii * p.azimuths;
+  ws.vx0.assign(n, 0.0);
+  ws.vy0.assign(n, 0.0);
+  ws.speed.assign(n, 0.0);
+  ws.column_sum.assign(p.azimuths, 0.0);
+  ws.column_unconverged.assign(p.azimuths, 0);
+  ws.blade.resize(p.radii);
+  ws.decay2.assign(p.radii, 0.0);
+  return ws;
+}
+
+namespace {
+
+inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// The pose of the rotor frame and the current at one time: every point's inflow follows from it.
+struct StepFrame {
+  double d[3];         // current direction, rotor frame: Rᵀ d_mean (model.md §1)
+  double up[3];        // vertical, mean frame
+  double R[3][3];      // rotor frame → mean frame
+  double offset[3];    // hub displacement, mean frame
+  double vb[3], w[3];  // body velocity at the hub and angular velocity, rotor frame
+  double speed, omega;
+};
+
+StepFrame step_frame(const Inputs& in, double omega) {
+  const FlowAxes axes = flow_axes(in.yaw, in.tilt);
+  const BodyKinematics& b = in.body;
+  StepFrame k;
+  for (int a = 0; a < 3; ++a) {
+    k.d[a] = b.rotation[0][a] * axes.d[0] + b.rotation[1][a] * axes.d[1] + b.rotation[2][a] * axes.d[2];
+    k.up[a] = axes.up[a];
+    k.offset[a] = b.offset[a];
+    k.vb[a] = b.velocity[a];
+    k.w[a] = b.angular_velocity[a];
+    for (int c = 0; c < 3; ++c) k.R[a][c] = b.rotation[a][c];
+  }
+  k.speed = in.speed;
+  k.omega = omega;
+  return k;
+}
+
+struct PointFlow {
+  LocalInflow v;  // undisturbed local inflow, blade speed included
+  double speed;   // |V0'| (m/s)
+  double height;  // m above the hub's mean position, along the vertical
+};
+
+// Inflow at radius i in the unit frame f (model.md §7 items 1–2): the current at the point's actual
+// position minus the body's velocity there, V0' = V0 − (v + ω × x).
+PointFlow point_flow(const Parameters& p, const StepFrame& k, std::size_t i, const ElementFrame& f) {
+  const SimulationCase& c = *p.sim;
+  const double r = c.rotor.elements[i].r, cl = p.cos_cone, sl = p.sin_cone;
+  const double x[3] = {r * sl, r * cl * f.er[1], r * cl * f.er[2]};  // rotor frame, coned
+  double X[3];
+  for (int a = 0; a < 3; ++a) X[a] = k.offset[a] + k.R[a][0] * x[0] + k.R[a][1] * x[1] + k.R[a][2] * x[2];
+  PointFlow pf;
+  pf.height = dot(X, k.up);
+  const double u = k.speed * speed_ratio(c.env.profile, c.env.site, pf.height);
+  const double wx[3] = {k.w[1] * x[2] - k.w[2] * x[1], k.w[2] * x[0] - k.w[0] * x[2], k.w[0] * x[1] - k.w[1] * x[0]};
+  const double v0[3] = {u * k.d[0] - (k.vb[0] + wx[0]), u * k.d[1] - (k.vb[1] + wx[1]), u * k.d[2] - (k.vb[2] + wx[2])};
+  pf.v = local_inflow(v0, f, k.omega * r * cl);
+  pf.speed = std::sqrt(dot(v0, v0));
+  return pf;
+}
+
+// Unit frame (vectors only) of azimuth ψ given by its cosine and sine.
+ElementFrame unit_frame(const Parameters& p, double c, double s) {
+  const double sl = p.sin_cone, cl = p.cos_cone;
+  return {{0.0, -s, c}, {0.0, -c, -s}, {cl, sl * s, -sl * c}, 0.0};
+}
+
+// |V0'| at the hub: the advection speed of τ1 and the direction of the wake skew.
+void hub_flow(const StepFrame& k, const SimulationCase& c, double v[3]) {
+  const double u = k.speed * speed_ratio(c.env.profile, c.env.site, dot(k.offset, k.up));
+  for (int a = 0; a < 3; ++a) v[a] = u * k.d[a] - k.vb[a];
+}
+
+// Node (i, j)'s steady §3 solution as induced velocities (model.md §7 item 9).
+bool steady_node(const SimulationCase& c, const BladeSection& s, LocalInflow v, StartingGuesses& guess, std::size_t i,
+                 double& wn, double& wt) {
+  const ElementState st = solve_element(s, v, c.env.fluid, c.options, guess(i, v));
+  guess.record(i, st);
+  if (!st.converged()) return false;
+  wn = -st.a * v.vx;
+  wt = -st.ap * v.vy;
+  return true;
+}
+
+// Every node's undisturbed inflow into ws at these inputs, unless it holds them already (a fixed body in
+// unchanged conditions: the mesh does not move, model.md §7).
+bool flows_current(const Workspace& ws, const Inputs& in, double omega) {
+  const Inputs& a = ws.flows_at;
+  return ws.flows_valid && !in.body.moving && !a.body.moving && a.speed == in.speed && a.yaw == in.yaw &&
+         a.tilt == in.tilt && ws.flows_omega == omega;
+}
+
+void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, std::size_t i, std::size_t m, Workspace& ws) {
+  const PointFlow pf = point_flow(p, k, i, f);
+  ws.vx0[m] = pf.v.vx;
+  ws.vy0[m] = pf.v.vy;
+  ws.speed[m] = pf.speed;
+}
+
+void mark_flows(Workspace& ws, const Inputs& in, double omega) {
+  ws.flows_valid = true;
+  ws.flows_at = in;
+  ws.flows_omega = omega;
+}
+
+// a = −W_n/|V0'| weighted by area, summed over one column.
+double column_induction(const Parameters& p, const State& s, const Workspace& ws, std::size_t j) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.radii; ++i) {
+    const std::size_t m = j * p.radii + i;
+    if (ws.speed[m] > 0.0) sum += p.area_weight[i] * (-s.wn[m] / ws.speed[m]);
+  }
+  return sum;
+}
+
+double column_mean(const Parameters& p, const Workspace& ws) {
+  double a = 0.0;
+  for (double v : ws.column_sum) a += v;  // fixed order: the same for any thread count
+  return a / static_cast<double>(p.azimuths);
+}
+
+// Floor for |V0'| in τ1: a rotor in still water (or moving with it) has no advection time scale.
+double tau1_at(const SimulationCase& c, const StepFrame& k, double abar) {
+  double v[3];
+  hub_flow(k, c, v);
+  const double speed = std::max(std::sqrt(dot(v, v)), 1e-3);
+  return oye_tau1(c.rotor.tip_radius, abar, speed);
+}
+
+}  // namespace
+
+NodeInflow node_inflow(const Parameters& p, const Inputs& in, double omega, std::size_t i, std::size_t j) {
+  const StepFrame k = step_frame(in, omega);
+  const PointFlow pf = point_flow(p, k, i, unit_frame(p, p.cos_psi[j], p.sin_psi[j]));
+  return {pf.v, pf.speed};
+}
+
+void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed, double wn, double wt,
+                            const Fluid& fluid, const BemOptions& o, std::size_t& hint, double& qs_n, double& qs_t) {
+  qs_n = qs_t = 0.0;
+  const LocalInflow rel{v0.vx + wn, v0.vy - wt};
+  const ElementState e = loads_at(s, v0, rel, fluid, o.reynolds, hint);
+  hint = e.alpha_segment;
+  const double W = e.inflow_speed;
+  if (!(W > 0.0) || !(speed > 0.0)) return;  // no flow through the node: nothing to induce
+  const double sp = rel.vx / W, cp = rel.vy / W;
+  const double F = loss_factor(s, sp, o);
+  if (!(F > 0.0)) return;  // at the tip (or hub) with that loss on: no load, no induction
+  const double q = 0.5 * fluid.density * W * W * s.chord;
+  // Without drag in the induction, the lift alone drives it (Hansen's form of item 4).
+  const double pn = o.drag_in_induction ? e.normal_force : q * e.cl * cp;
+  const double pt = o.drag_in_induction ? e.tangential_force : q * e.cl * sp;
+  double fg = 1.0;  // Glauert/Spera's f_g (model.md §7 item 4), the "spera" branch of §3
+  const double a = -wn / speed, ac = o.spera_ac;
+  if (o.high_induction == HighInduction::spera && a > ac) fg = (ac / a) * (2.0 - ac / a);
+  // |V0' + f_g n (n·W)| with V0'·n = v0.vx.
+  const double den = std::sqrt(std::max(speed * speed + fg * wn * (2.0 * v0.vx + fg * wn), 0.0));
+  if (!(den > 0.0)) return;
+  const double scale = -s.blades / (4.0 * pi * fluid.density * s.r * F * den);
+  qs_n = scale * pn;
+  qs_t = o.wake_rotation ? scale * pt : 0.0;
+}
+
+namespace {
+
+// One pass over the mesh's columns (in parallel; each node's update depends on that node alone, so the
+// result is the same for any thread count): the inflow at `in` where it changed, then per column
+// `update = column()` and `update(i, m, v0, speed)` per node from the root out (false: a solve did not
+// converge), then the column's share of ā. Returns ā; counts the unconverged solves in the state.
+template <class Column>
+double sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column) {
+  const StepFrame k = step_frame(in, omega);
+  const bool reuse = flows_current(ws, in, omega);
+  const long nj = static_cast<long>(p.azimuths);
+#pragma omp parallel for schedule(static)
+  for (long jl = 0; jl < nj; ++jl) {
+    const std::size_t j = static_cast<std::size_t>(jl);
+    const ElementFrame f = unit_frame(p, p.cos_psi[j], p.sin_psi[j]);
+    auto update = column();
+    long bad = 0;
+    for (std::size_t i = 0; i < p.radii; ++i) {
+      const std::size_t m = j * p.radii + i;
+      if (!reuse) set_flow(p, k, f, i, m, ws);
+      if (!update(i, m, LocalInflow{ws.vx0[m], ws.vy0[m]}, ws.speed[m])) ++bad;
+    }
+    ws.column_unconverged[j] = bad;
+    ws.column_sum[j] = column_induction(p, s, ws, j);
+  }
+  mark_flows(ws, in, omega);
+  for (long b : ws.column_unconverged) s.unconverged_solves += b;  // fixed order
+  return column_mean(p, ws);
+}
+
+// Every node's steady §3 solution at `in` (model.md §7 item 9). Nodes are solved from the root outward
+// along each column, each starting from its inner neighbour's induction.
+double solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  return sweep_mesh(p, in, omega, s, ws, [&] {
+    return [&, guess = StartingGuesses(nullptr, p.radii)](std::size_t i, std::size_t m, LocalInflow v, double) mutable {
+      const bool ok = steady_node(c, section(c.rotor, i, in.pitch), v, guess, i, s.wn[m], s.wt[m]);
+      s.wn_int[m] = s.wn_qs[m] = s.wn[m];
+      s.wt_int[m] = s.wt_qs[m] = s.wt[m];
+      return ok;
+    };
+  });
+}
+
+}  // namespace
+
+State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  State s;
+  s.time = at0.time;
+  s.omega = c.rotor_dof ? c.rotor_dof->initial_omega : at0.omega;
+  const std::size_t n = p.radii * p.azimuths;
+  for (auto* v : {&s.wn, &s.wt, &s.wn_int, &s.wt_int, &s.wn_qs, &s.wt_qs}) v->assign(n, 0.0);
+  s.hint.assign(n, 0);
+  if (c.initial_wake == InitialWake::steady)
+    s.mean_axial_induction = solve_mesh(p, at0, s.omega, s, ws);
+  else  // a zero wake: only the inflow, for ā (= 0)
+    s.mean_axial_induction =
+        sweep_mesh(p, at0, s.omega, s, ws, [] { return [](std::size_t, std::size_t, LocalInflow, double) { return true; }; });
+  s.tau1 = tau1_at(c, step_frame(at0, s.omega), s.mean_axial_induction);
+  return s;
+}
+
+void advance(const Parameters& p, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  const double dt = next.time - s.time;
+  // Rotor speed (model.md §7 item 8), explicit in the torque of t_n; azimuth by the trapezoid.
+  double omega = next.omega;
+  if (c.rotor_dof) {
+    const RotorDof& dof = *c.rotor_dof;
+    omega = s.omega + dt * (now_out[Channel::torque] - dof.generator.torque_at(s.omega)) / dof.inertia;
+  }
+  s.psi = std::remainder(s.psi + 0.5 * (s.omega + omega) * dt, 2.0 * pi);
+  s.omega = omega;
+  s.time = next.time;
+  if (!c.dynamic_wake) {  // quasi-steady: each node's steady solution (model.md §7 item 9)
+    s.mean_axial_induction = solve_mesh(p, next, omega, s, ws);
+    s.tau1 = tau1_at(c, step_frame(next, omega), s.mean_axial_induction);
+    return;
+  }
+  // τ1 from ā of W_n (model.md §7 item 5) and the hub's relative speed at t_{n+1}.
+  s.tau1 = tau1_at(c, step_frame(next, omega), s.mean_axial_induction);
+  const OyeStep step(dt, s.tau1);
+  for (std::size_t i = 0; i < p.radii; ++i) ws.decay2[i] = std::exp(-dt / (p.tau2_ratio[i] * s.tau1));
+  const Fluid& fluid = c.env.fluid;
+  const auto filter = [&](std::size_t i, std::size_t m, LocalInflow v, double speed) {
+    double qn, qt;
+    quasi_steady_induction(section(c.rotor, i, next.pitch), v, speed, s.wn[m], s.wt[m], fluid, c.options, s.hint[m], qn, qt);
+    oye_update(step, ws.decay2[i], qn, s.wn_qs[m], s.wn_int[m], s.wn[m]);
+    oye_update(step, ws.decay2[i], qt, s.wt_qs[m], s.wt_int[m], s.wt[m]);
+    s.wn_qs[m] = qn;
+    s.wt_qs[m] = qt;
+    return true;
+  };
+  s.mean_axial_induction = sweep_mesh(p, next, omega, s, ws, [&] { return filter; });
+}
+
+Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  const Rotor& rotor = c.rotor;
+  const Fluid& fluid = c.env.fluid;
+  const StepFrame k = step_frame(in, s.omega);
+  // Wake skew (model.md §7 item 6): χ = (1 + 0.6 ā) γ, γ between the hub's V0' and the rotor axis.
+  double hub[3];
+  hub_flow(k, c, hub);
+  const double hub_speed = std::sqrt(dot(hub, hub));
+  const double gamma = hub_speed > 0.0 ? std::acos(std::clamp(hub[0] / hub_speed, -1.0, 1.0)) : 0.0;
+  const double chi = std::min((1.0 + 0.6 * s.mean_axial_induction) * gamma, 0.5 * pi);
+  const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / rotor.tip_radius;
+  const double psi_w = std::atan2(-hub[1], hub[2]);  // the downwind-most side
+  const bool cavitation = c.env.site.hub_depth.has_value();
+  const double n_psi = static_cast<double>(p.azimuths);
+
+  Outputs o;
+  BladeLoads total;
+  double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
+  for (int b = 0; b < rotor.blades; ++b) {
+    const double psi_b = s.psi + 2.0 * pi * b / rotor.blades;
+    const ElementFrame f = unit_frame(p, std::cos(psi_b), std::sin(psi_b));
+    double u = psi_b / (2.0 * pi) * n_psi;  // position on the mesh, in node spacings
+    u -= n_psi * std::floor(u / n_psi);
+    std::size_t j0 = static_cast<std::size_t>(u);
+    const double t = u - static_cast<double>(j0);
+    if (j0 >= p.azimuths) j0 = 0;
+    const std::size_t j1 = j0 + 1 == p.azimuths ? 0 : j0 + 1;
+    const double factor_psi = skew * std::cos(psi_b - psi_w);
+    for (std::size_t i = 0; i < p.radii; ++i) {
+      const PointFlow pf = point_flow(p, k, i, f);
+      const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
+      const double factor = 1.0 + factor_psi * rotor.elements[i].r;
+      const double wn = factor * (s.wn[m0] + t * (s.wn[m1] - s.wn[m0]));
+      const double wt = factor * (s.wt[m0] + t * (s.wt[m1] - s.wt[m0]));
+      const BladeSection sec = section(rotor, i, in.pitch);
+      ElementState& e = ws.blade[i];
+      e = loads_at(sec, pf.v, {pf.v.vx + wn, pf.v.vy - wt}, fluid, c.options.reynolds);
+      if (!(loss_factor(sec, 1.0, c.options) > 0.0)) {  // at the tip (or hub) with that loss on
+        e.normal_force = e.tangential_force = 0.0;
+        e.status = ElementStatus::unloaded;
+      }
+      if (!cavitation || std::isnan(margin) || e.status == ElementStatus::unloaded || !(e.inflow_speed > 0.0)) continue;
+      const double cp_min = rotor.elements[i].polar.cp_min_at(e.alpha, e.re, e.alpha_segment);
+      if (std::isnan(cp_min)) {
+        margin = std::nan("");  // the polar has no cp_min (at this α)
+        continue;
+      }
+      const double depth = *c.env.site.hub_depth - pf.height;
+      margin = std::min(margin, cavitation_margin(cavitation_number(fluid, depth, e.inflow_speed), cp_min,
+                                                  c.options.cavitation_safety_factor));
+    }
+    const BladeLoads bl = blade_loads(rotor, f, ws.blade);
+    total.thrust += bl.thrust, total.fy += bl.fy, total.fz += bl.fz;
+    total.torque += bl.torque, total.tilt_moment += bl.tilt_moment, total.yaw_moment += bl.yaw_moment;
+    if (b == 0) total.root_flap = bl.root_flap, total.root_edge = bl.root_edge;
+  }
+  const double R = rotor.disc_radius(), area = pi * R * R, q = 0.5 * fluid.density * area * in.speed * in.speed;
+  o[Channel::time] = s.time;
+  o[Channel::azimuth] = s.psi < 0.0 ? s.psi + 2.0 * pi : s.psi;
+  o[Channel::rpm] = s.omega;
+  o[Channel::current_speed] = in.speed;
+  o[Channel::yaw] = in.yaw;
+  o[Channel::pitch] = in.pitch;
+  o[Channel::power] = total.torque * s.omega;
+  o[Channel::torque] = total.torque;
+  o[Channel::thrust] = total.thrust;
+  o[Channel::fy] = total.fy;
+  o[Channel::fz] = total.fz;
+  o[Channel::tilt_moment] = total.tilt_moment;
+  o[Channel::yaw_moment] = total.yaw_moment;
+  o[Channel::cp] = o[Channel::power] / (q * in.speed);
+  o[Channel::ct] = total.thrust / q;
+  o[Channel::mean_axial_induction] = s.mean_axial_induction;
+  o[Channel::tau1] = s.tau1;
+  o[Channel::blade1_root_flap] = total.root_flap;
+  o[Channel::blade1_root_edge] = total.root_edge;
+  // Gyroscopic reaction M = −ω × (I Ω e_x) (model.md §7 item 7); unknown without the rotor's inertia.
+  const double inertia = c.rotor_dof ? c.rotor_dof->inertia : c.rotor_inertia.value_or(std::nan(""));
+  const bool still = k.w[0] == 0.0 && k.w[1] == 0.0 && k.w[2] == 0.0;
+  o[Channel::gyro_tilt] = still ? 0.0 : -inertia * s.omega * k.w[2];
+  o[Channel::gyro_yaw] = still ? 0.0 : inertia * s.omega * k.w[1];
+  o[Channel::min_cavitation_margin] = std::isinf(margin) ? std::nan("") : margin;
+  return o;
+}
+
+}  // namespace hydrobem
