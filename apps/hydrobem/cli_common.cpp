@@ -7,6 +7,7 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/profile_file.hpp"
+#include "hydrobem/io/profile_spec.hpp"
 #include "hydrobem/io/text.hpp"
 
 namespace hydrobem::cli {
@@ -114,18 +115,9 @@ Environment InflowFlags::environment(const io::BladeFile& file) const {
     require_range(*water_depth, "--water-depth", 0.0, 1e5);
     env.site.water_depth = water_depth;
   }
-  const auto colon = shear.find(':');
-  const std::string kind = shear.substr(0, colon), arg = colon == std::string::npos ? "" : shear.substr(colon + 1);
-  const auto value = [&] {
-    const auto v = io::parse_number(arg);
-    if (!v) bad("--shear", "expected a number after '" + kind + ":' (got '" + shear + "')");
-    return *v;
-  };
-  if (kind == "uniform" && arg.empty()) env.profile.kind = ProfileKind::uniform;
-  else if (kind == "power") env.profile.kind = ProfileKind::power_law, env.profile.exponent = value();
-  else if (kind == "log") env.profile.kind = ProfileKind::logarithmic, env.profile.roughness_length = value();
-  else if (kind == "table" && !arg.empty()) env.profile = io::read_profile_table(arg);
-  else bad("--shear", "expected uniform, power:ALPHA, log:Z0 or table:FILE.csv (got '" + shear + "')");
+  const io::ProfileSpec spec = io::parse_profile_spec(shear);
+  if (!spec.problem.empty()) bad("--shear", spec.problem);
+  env.profile = spec.table.empty() ? spec.profile : io::read_profile_table(spec.table);
   for (const auto& why : profile_problems(env.profile, env.site)) bad("--shear", why);
   return env;
 }

@@ -55,6 +55,13 @@ PolarColumns read_columns(JsonObject& c) {
 
 }  // namespace
 
+// Depths within the deepest ocean, 11000 m.
+std::optional<std::string> depth_problem(double d) {
+  if (!(d >= 0.0)) return "must be >= 0 (got " + message_number(d) + ")";
+  if (!(d <= 11000.0)) return "must be <= 11000 m, the deepest ocean (got " + message_number(d) + ")";
+  return std::nullopt;
+}
+
 BladeFile read_blade_file(const std::string& path) {
   const json j = parse_json_file(path);
   Problems p;
@@ -80,12 +87,10 @@ BladeFile read_blade_file(const std::string& path) {
     bf.site.hub_depth = ro.number("hub_depth_m", false);
     bf.site.water_depth = ro.number("water_depth_m", false);
     ro.reject_unknown();
-    // Depths within the deepest ocean, 11000 m.
     const auto depth = [&](const std::optional<double>& d, const char* key) {
-      if (d && !(*d >= 0.0)) p.add(ro.at(key), "must be >= 0 (got " + message_number(*d) + ")");
-      else if (d && !(*d <= 11000.0)) p.add(ro.at(key), "must be <= 11000 m, the deepest ocean (got " + message_number(*d) + ")");
-      else return true;
-      return false;
+      const auto why = d ? depth_problem(*d) : std::nullopt;
+      if (why) p.add(ro.at(key), *why);
+      return !why;
     };
     const bool hub_ok = depth(bf.site.hub_depth, "hub_depth_m");  // not compared when out of range
     if (depth(bf.site.water_depth, "water_depth_m") && hub_ok && bf.site.water_depth && bf.site.hub_depth &&

@@ -1,5 +1,6 @@
 #pragma once
 // The blade file (JSON, schema_version 1): rotor, stations, airfoils, optional elements, fluid and site.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@ struct BladeFile {
   Site site;
   std::vector<AirfoilRef> airfoils;  // parallel to blade.airfoils
 };
+
+// Why a hub or water depth (m) is out of the blade file's range, or nullopt (the case file's overrides too).
+std::optional<std::string> depth_problem(double depth);
 
 // Parses, validates (every problem collected) and loads the polars it names.
 BladeFile read_blade_file(const std::string& path);

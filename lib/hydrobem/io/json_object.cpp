@@ -86,6 +86,16 @@ std::optional<std::string> JsonObject::string(const std::string& key, bool requi
   return m->get<std::string>();
 }
 
+std::optional<bool> JsonObject::boolean(const std::string& key, bool required) {
+  const json* m = member(key, required);
+  if (!m) return std::nullopt;
+  if (!m->is_boolean()) {
+    problems_.add(at(key), "must be true or false (got " + type_name(*m) + ")");
+    return std::nullopt;
+  }
+  return m->get<bool>();
+}
+
 void JsonObject::reject_unknown() {
   if (!json_) return;
   for (auto it = json_->begin(); it != json_->end(); ++it)

@@ -20,6 +20,7 @@ class JsonObject {
   std::optional<double> number(const std::string& key, bool required);
   std::optional<int> integer(const std::string& key, bool required);
   std::optional<std::string> string(const std::string& key, bool required);
+  std::optional<bool> boolean(const std::string& key, bool required);
   // The raw member (marked as known); nullptr when absent (reported if required).
   const nlohmann::json* member(const std::string& key, bool required);
   // Reports every key that no accessor asked for.

@@ -1,0 +1,419 @@
+#include "hydrobem/io/simulation_case.hpp"
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/io/blade_file.hpp"
+#include "hydrobem/io/json_object.hpp"
+#include "hydrobem/io/motion_table.hpp"
+#include "hydrobem/io/profile_file.hpp"
+#include "hydrobem/io/profile_spec.hpp"
+
+namespace hydrobem::io {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double rpm = 2.0 * pi / 60.0;  // rad/s per rev/min
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// An allowed interval; a violation names the bound it breaks: "must be > 0 (got -1.2)".
+struct Range {
+  double lo = -inf, hi = inf;
+  bool lo_open = false;
+};
+constexpr Range positive{0.0, inf, true};
+constexpr Range non_negative{0.0, inf, false};
+
+std::optional<std::string> range_problem(double v, const Range& r) {
+  const std::string got = " (got " + message_number(v) + ")";
+  if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return (r.lo_open ? "must be > " : "must be >= ") + message_number(r.lo) + got;
+  if (!(v <= r.hi)) return "must be <= " + message_number(r.hi) + got;
+  return std::nullopt;
+}
+
+// A value checked against r at `where`; nullopt (reported) when outside.
+std::optional<double> in_range(std::optional<double> v, const Range& r, const std::string& where, Problems& p) {
+  if (!v) return v;
+  if (const auto why = range_problem(*v, r)) {
+    p.add(where, *why);
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<double> ranged(JsonObject& o, const char* key, bool required, const Range& r) {
+  return in_range(o.number(key, required), r, o.at(key), o.problems());
+}
+
+std::optional<int> ranged_integer(JsonObject& o, const char* key, const Range& r) {
+  const auto v = o.integer(key, false);
+  return v && in_range(*v, r, o.at(key), o.problems()) ? v : std::nullopt;
+}
+
+// One of a fixed set of names; the message lists them all. `note` explains a refusal further.
+template <class T>
+using Names = std::initializer_list<std::pair<const char*, T>>;
+
+template <class T>
+std::optional<T> match(const std::string& s, Names<T> names, const std::string& where, Problems& p, const std::string& note = "") {
+  std::string allowed;
+  for (std::size_t i = 0; const auto& [name, value] : names) {
+    if (s == name) return value;
+    allowed += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + name + "\"";
+    ++i;
+  }
+  p.add(where, "must be " + allowed + " (got \"" + s + "\")" + note);
+  return std::nullopt;
+}
+
+template <class T>
+std::optional<T> choice(JsonObject& o, const char* key, bool required, Names<T> names) {
+  const auto s = o.string(key, required);
+  return s ? match(*s, names, o.at(key), o.problems()) : std::nullopt;
+}
+
+// A table [[x, y], ...]: at least one row, each exactly two finite numbers, x >= 0 and strictly
+// increasing. nullopt when any row is faulty (all reported).
+std::optional<std::vector<std::array<double, 2>>> read_rows(const json& t, const std::string& where, const std::string& x,
+                                                             const std::string& row, Problems& p) {
+  if (!t.is_array() || t.empty()) {
+    p.add(where, "must be a non-empty array of rows " + row + " (got " + (t.is_array() ? "[]" : std::string(t.type_name())) + ")");
+    return std::nullopt;
+  }
+  std::vector<std::array<double, 2>> rows;
+  bool ok = true;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const std::string at = where + "/" + std::to_string(i);
+    const json& r = t[i];
+    if (!r.is_array() || r.size() != 2) {
+      p.add(at, "must be a row " + row + " of exactly 2 numbers (got " +
+                    (r.is_array() ? std::to_string(r.size()) + " elements" : std::string(r.type_name())) + ")");
+      ok = false;
+      continue;
+    }
+    const auto a = json_number(r[0], at + "/0", p), b = json_number(r[1], at + "/1", p);
+    if (!a || !b) {
+      ok = false;
+      continue;
+    }
+    if (!in_range(a, non_negative, at + "/0", p)) ok = false;
+    else if (!rows.empty() && !(*a > rows.back()[0])) {
+      p.add(at + "/0", x + " must be strictly increasing (got " + message_number(*a) + " after " + message_number(rows.back()[0]) + ")");
+      ok = false;
+    }
+    rows.push_back({*a, *b});
+  }
+  return ok ? std::optional(std::move(rows)) : std::nullopt;
+}
+
+// A quantity prescribed in time: its key, allowed range (in the file's unit) and factor to SI.
+struct Channel {
+  const char* key;
+  Range range;
+  double to_si;
+};
+constexpr Channel rotor_speed_channel{"rotor_speed_rpm", {0.0, 10000.0}, rpm};
+constexpr Channel pitch_channel{"pitch_deg", {-180.0, 180.0}, deg};
+constexpr Channel current_channel{"current_speed_mps", {0.0, 20.0, true}, 1.0};
+constexpr Channel yaw_channel{"yaw_deg", {-89.0, 89.0}, deg};
+constexpr Channel tilt_channel{"tilt_deg", {-89.0, 89.0}, deg};
+
+// A number, or {"table": [[t_s, value], ...], "interpolation": "step" | "linear"}.
+std::optional<Schedule> read_schedule(JsonObject& root, const Channel& ch, bool required) {
+  const json* m = root.member(ch.key, required);
+  if (!m) return std::nullopt;
+  Problems& p = root.problems();
+  const std::string where = root.at(ch.key);
+  if (m->is_number()) {
+    const auto v = in_range(json_number(*m, where, p), ch.range, where, p);
+    return v ? std::optional(Schedule::constant(*v * ch.to_si)) : std::nullopt;
+  }
+  if (!m->is_object()) {
+    p.add(where, std::string("must be a number or an object {\"table\": [[t_s, value], ...], \"interpolation\": \"step\" | \"linear\"} (got ") +
+                     m->type_name() + ")");
+    return std::nullopt;
+  }
+  JsonObject o(*m, where, p);
+  Schedule s;
+  const auto interpolation = choice<Interpolation>(o, "interpolation", false, {{"step", Interpolation::step}, {"linear", Interpolation::linear}});
+  const json* t = o.member("table", true);
+  o.reject_unknown();
+  const auto rows = t ? read_rows(*t, o.at("table"), "t_s", "[t_s, value]", p) : std::nullopt;
+  if (!rows) return std::nullopt;
+  s.interpolation = interpolation.value_or(Interpolation::step);
+  bool ok = true;
+  for (std::size_t i = 0; i < rows->size(); ++i) {
+    const auto [t_s, v] = (*rows)[i];
+    ok = in_range(v, ch.range, o.at("table") + "/" + std::to_string(i) + "/1", p) && ok;
+    s.time.push_back(t_s);
+    s.value.push_back(v * ch.to_si);
+  }
+  return ok ? std::optional(std::move(s)) : std::nullopt;
+}
+
+// "rotor": {"initial_rpm", "inertia_kgm2", "generator": {"k_opt"} | {"torque_table"}} (model.md §7 item 8).
+RotorDof read_rotor_dof(const json& j, Problems& p) {
+  JsonObject o(j, "/rotor", p);
+  RotorDof d;
+  d.initial_omega = ranged(o, "initial_rpm", true, rotor_speed_channel.range).value_or(0.0) * rpm;
+  d.inertia = ranged(o, "inertia_kgm2", true, positive).value_or(1.0);
+  if (const json* g = o.member("generator", true)) {
+    JsonObject go(*g, o.at("generator"), p);
+    const json* k = go.member("k_opt", false);
+    const json* table = go.member("torque_table", false);
+    if (go.valid() && (k != nullptr) == (table != nullptr))
+      p.add(go.pointer(), k ? "must give k_opt or torque_table, not both"
+                            : "needs k_opt (N m s^2: Q = k_opt Omega^2, Omega in rad/s) or torque_table ([[rpm, N m], ...])");
+    Generator& gen = d.generator;
+    if (k) gen.k_opt = ranged(go, "k_opt", false, non_negative).value_or(0.0);
+    if (table) {
+      gen.kind = Generator::Kind::torque_table;
+      if (const auto rows = read_rows(*table, go.at("torque_table"), "rpm", "[rpm, N m]", p))
+        for (const auto [speed, torque] : *rows) {
+          gen.omega.push_back(speed * rpm);
+          gen.torque.push_back(torque);
+        }
+    }
+    go.reject_unknown();
+  }
+  o.reject_unknown();
+  return d;
+}
+
+// Reads a file the case names: a missing or unopenable one is reported at `where`, its own problems
+// keep its name.
+template <class Read>
+auto referenced(const fs::path& file, const std::string& where, const char* what, Problems& p, Read&& read)
+    -> std::optional<decltype(read(std::string()))> {
+  if (!fs::is_regular_file(file)) p.add(where, std::string("no such ") + what + " '" + file.string() + "'");
+  else if (!std::ifstream(file)) p.add(where, std::string("cannot open the ") + what + " '" + file.string() + "'");
+  else
+    try {
+      return read(file.string());
+    } catch (const InputError& e) {
+      p.append(e);
+    }
+  return std::nullopt;
+}
+
+constexpr Names<Dof> dof_names = {{"surge", Dof::surge}, {"sway", Dof::sway}, {"heave", Dof::heave},
+                                  {"roll", Dof::roll},   {"pitch", Dof::pitch}, {"yaw", Dof::yaw}};
+
+HarmonicMotion read_harmonic(const json& j, const std::string& where, Problems& p) {
+  JsonObject o(j, where, p);
+  HarmonicMotion h;
+  const auto dof = choice(o, "dof", true, dof_names);
+  h.dof = dof.value_or(Dof::surge);
+  const bool angle = h.dof == Dof::roll || h.dof == Dof::pitch || h.dof == Dof::yaw;
+  h.amplitude = o.number("amplitude", true).value_or(0.0) * (angle ? deg : 1.0);
+  h.period = ranged(o, "period_s", true, positive).value_or(1.0);
+  h.phase = o.number("phase_deg", false).value_or(0.0) * deg;
+  o.reject_unknown();
+  return h;
+}
+
+// "fixed" | {"harmonic": [...]} | {"table": "motion.csv"} (model.md §7 item 1).
+BodyMotion read_body_motion(const json& j, const fs::path& dir, Problems& p) {
+  const std::string where = "/body_motion", forms = "\"fixed\", {\"harmonic\": [...]} or {\"table\": \"FILE.csv\"}";
+  BodyMotion m;
+  if (j.is_string()) {
+    if (j.get<std::string>() != "fixed") p.add(where, "must be " + forms + " (got \"" + j.get<std::string>() + "\")");
+    return m;
+  }
+  if (!j.is_object()) {
+    p.add(where, "must be " + forms + " (got " + j.type_name() + ")");
+    return m;
+  }
+  JsonObject o(j, where, p);
+  const json* harmonic = o.member("harmonic", false);
+  const json* table = o.member("table", false);
+  if ((harmonic != nullptr) == (table != nullptr)) p.add(where, "must be " + forms + ": exactly one of harmonic and table");
+  if (harmonic) {
+    m.kind = BodyMotion::Kind::harmonic;
+    if (!harmonic->is_array() || harmonic->empty())
+      p.add(o.at("harmonic"), "must be a non-empty array of {\"dof\", \"amplitude\", \"period_s\", \"phase_deg\"}");
+    else
+      for (std::size_t i = 0; i < harmonic->size(); ++i)
+        m.harmonics.push_back(read_harmonic((*harmonic)[i], o.at("harmonic") + "/" + std::to_string(i), p));
+  }
+  if (const auto file = table ? o.string("table", false) : std::nullopt) {
+    m.kind = BodyMotion::Kind::table;
+    if (const auto t = referenced(dir / *file, o.at("table"), "motion table", p, read_motion_table)) m.table = *t;
+  }
+  o.reject_unknown();
+  return m;
+}
+
+// The model switches shared with the steady solver (model.md §3, §6).
+void read_options(JsonObject& root, BemOptions& o) {
+  Problems& p = root.problems();
+  if (const auto s = root.string("high_induction", false)) {
+    const std::string note = *s == "buhl" ? ": the unsteady model uses the Spera/Glauert f_g correction of model.md §7 item 4" : "";
+    if (const auto v = match<HighInduction>(*s, {{"spera", HighInduction::spera}, {"none", HighInduction::none}}, root.at("high_induction"), p, note))
+      o.high_induction = *v;
+  } else {
+    o.high_induction = HighInduction::spera;
+  }
+  if (const auto v = choice<SkewModel>(root, "skew", false,
+                                       {{"pitt-peters", SkewModel::pitt_peters}, {"glauert", SkewModel::glauert}, {"none", SkewModel::none}}))
+    o.skew = *v;
+  o.tip_loss = root.boolean("tip_loss", false).value_or(true);
+  o.hub_loss = root.boolean("hub_loss", false).value_or(true);
+  o.wake_rotation = root.boolean("wake_rotation", false).value_or(true);
+  o.drag_in_induction = root.boolean("drag_in_induction", false).value_or(true);
+  if (const auto v = choice<ReynoldsBasis>(root, "reynolds", false, {{"undisturbed", ReynoldsBasis::undisturbed}, {"induced", ReynoldsBasis::induced}}))
+    o.reynolds = *v;
+  // The range of --cavitation-sf.
+  if (const auto v = ranged(root, "cavitation_sf", false, {1.0, 100.0})) o.cavitation_safety_factor = *v;
+}
+
+// "time": {"step_s", "duration_s", "output_every"}; true when step and duration are valid.
+bool read_time(const json& j, TimeSettings& t, Problems& p) {
+  JsonObject o(j, "/time", p);
+  const auto step = ranged(o, "step_s", true, {0.0, 10.0, true});
+  const auto duration = ranged(o, "duration_s", true, positive);
+  t.output_every = ranged_integer(o, "output_every", {1.0, inf}).value_or(1);
+  o.reject_unknown();
+  if (!step || !duration) return false;
+  const double n = *duration / *step;
+  if (n > 1e8) p.add(o.at("duration_s"), "must be at most 1e8 steps of step_s (got " + message_number(n) + " steps)");
+  else if (std::fabs(n - std::round(n)) > 1e-9 * n)
+    p.add(o.at("duration_s"), "must be a whole number of steps of step_s (got " + message_number(*duration) + " / " +
+                                  message_number(*step) + " = " + message_number(n) + ")");
+  else {
+    t.step = *step;
+    t.duration = *duration;
+    return true;
+  }
+  return false;
+}
+
+// "summary": {"window_s": [t0, t1]} with 0 <= t0 < t1 <= duration (checked when the duration is known).
+void read_summary(const json& j, std::optional<double> duration, SimulationCase& c, Problems& p) {
+  JsonObject o(j, "/summary", p);
+  if (const json* w = o.member("window_s", false)) {
+    const std::string where = o.at("window_s");
+    if (!w->is_array() || w->size() != 2) {
+      p.add(where, "must be [t0_s, t1_s] (got " + w->dump() + ")");
+    } else {
+      const auto t0 = json_number((*w)[0], where + "/0", p), t1 = json_number((*w)[1], where + "/1", p);
+      if (t0 && t1) {
+        const std::string got = " (got [" + message_number(*t0) + ", " + message_number(*t1) + "])";
+        if (!(*t0 >= 0.0)) p.add(where + "/0", "must be >= 0" + got);
+        else if (!(*t0 < *t1)) p.add(where, "must have t0 < t1" + got);
+        else if (duration && !(*t1 <= *duration)) p.add(where + "/1", "must be <= /time/duration_s = " + message_number(*duration) + got);
+        else c.summary_window = std::array{*t0, *t1};
+      }
+    }
+  }
+  o.reject_unknown();
+}
+
+// Overrides of the blade file's depths, with its ranges; the pair compared where the case changed it.
+void read_site(JsonObject& root, Site& site, bool blade_read) {
+  Problems& p = root.problems();
+  const auto depth = [&](const char* key) {
+    const auto v = root.number(key, false);
+    const auto why = v ? depth_problem(*v) : std::nullopt;
+    if (why) p.add(root.at(key), *why);
+    return why ? std::nullopt : v;
+  };
+  const auto hub = depth("hub_depth_m"), water = depth("water_depth_m");
+  if (hub) site.hub_depth = hub;
+  if (water) site.water_depth = water;
+  if (!blade_read || !(hub || water) || !site.hub_depth || !site.water_depth || *site.water_depth > *site.hub_depth) return;
+  if (water) p.add("/water_depth_m", "must be > the hub depth " + message_number(*site.hub_depth) + " m (got " + message_number(*water) + ")");
+  else p.add("/hub_depth_m", "must be < the water depth " + message_number(*site.water_depth) + " m (got " + message_number(*hub) + ")");
+}
+
+// "shear": the --shear spec; a table resolves relative to the case file; checked against the site.
+void read_shear(const std::string& spec_text, const fs::path& dir, const std::optional<Site>& site, CurrentProfile& profile,
+                Problems& p) {
+  const ProfileSpec spec = parse_profile_spec(spec_text);
+  if (!spec.problem.empty()) {
+    p.add("/shear", spec.problem);
+    return;
+  }
+  profile = spec.profile;
+  if (!spec.table.empty()) {
+    const auto table = referenced(dir / spec.table, "/shear", "profile table", p, read_profile_table);
+    if (!table) return;
+    profile = *table;
+  }
+  if (site)
+    for (const auto& why : profile_problems(profile, *site)) p.add("/shear", why);
+}
+
+}  // namespace
+
+SimulationCase read_simulation_case(const std::string& path) {
+  const json j = parse_json_file(path);
+  const fs::path dir = fs::path(path).parent_path();
+  Problems p;
+  SimulationCase c;
+  JsonObject root(j, "", p);
+  if (const auto v = root.integer("schema_version", true); v && *v != 1)
+    p.add("/schema_version", "must be 1 (got " + std::to_string(*v) + ")");
+
+  std::optional<BladeFile> blade;
+  if (const auto file = root.string("blade", true)) blade = referenced(dir / *file, "/blade", "blade file", p, read_blade_file);
+  if (blade) c.env = {blade->fluid, blade->site, {}};
+  read_site(root, c.env.site, blade.has_value());
+  if (const auto s = root.string("shear", false))
+    read_shear(*s, dir, blade ? std::optional(c.env.site) : std::nullopt, c.env.profile, p);
+
+  std::optional<double> duration;
+  if (const json* t = root.member("time", true); t && read_time(*t, c.time, p)) duration = c.time.duration;
+  if (const json* m = root.member("mesh", false)) {
+    JsonObject mo(*m, "/mesh", p);
+    c.azimuths = ranged_integer(mo, "azimuths", {4.0, 720.0}).value_or(c.azimuths);
+    mo.reject_unknown();
+  }
+  if (const auto v = choice<InitialWake>(root, "initial_wake", false, {{"zero", InitialWake::zero}, {"steady", InitialWake::steady}}))
+    c.initial_wake = *v;
+  c.dynamic_wake = root.boolean("dynamic_wake", false).value_or(true);
+  read_options(root, c.options);
+
+  // The rotor speed is scheduled or free: exactly one of the two keys.
+  const json* rpm_schedule = root.member(rotor_speed_channel.key, false);
+  const json* free_rotor = root.member("rotor", false);
+  if (rpm_schedule && free_rotor) p.add("/rotor", "must not be given with /rotor_speed_rpm: the rotor speed is either scheduled or free");
+  else if (!rpm_schedule && !free_rotor && root.valid())
+    p.add("/rotor_speed_rpm", "is required (or \"rotor\", for a free rotor speed)");
+  if (const auto s = read_schedule(root, rotor_speed_channel, false)) c.rotor_speed = *s;
+  if (free_rotor) {
+    c.rotor_dof = read_rotor_dof(*free_rotor, p);
+    c.rotor_inertia = c.rotor_dof->inertia;
+  }
+  if (const auto inertia = ranged(root, "rotor_inertia_kgm2", false, positive)) {
+    if (free_rotor) p.add("/rotor_inertia_kgm2", "must not be given with /rotor (its inertia_kgm2 is the rotor's inertia)");
+    else c.rotor_inertia = inertia;
+  }
+
+  if (const auto s = read_schedule(root, pitch_channel, false)) c.pitch = *s;
+  if (const auto s = read_schedule(root, current_channel, true)) c.current_speed = *s;
+  if (const auto s = read_schedule(root, yaw_channel, false)) c.yaw = *s;
+  if (blade) c.tilt = Schedule::constant(blade->blade.tilt);
+  if (const auto s = read_schedule(root, tilt_channel, false)) c.tilt = *s;
+
+  if (const json* m = root.member("body_motion", false)) c.body_motion = read_body_motion(*m, dir, p);
+  if (const json* s = root.member("summary", false)) read_summary(*s, duration, c, p);
+  root.reject_unknown();
+  p.throw_if_any(path);
+
+  c.rotor = make_rotor(blade->blade);
+  return c;
+}
+
+}  // namespace hydrobem::io
