@@ -12,6 +12,12 @@ namespace hydrobem {
 
 long step_count(const TimeSettings& t) { return std::lround(t.duration / t.step); }
 
+double step_time(long n, double step) {
+  // n·Δt, snapped to the nearest nanosecond when that is within rounding (0.01 × 2890 is 28.900000000000002).
+  const double t = static_cast<double>(n) * step, snapped = std::round(t * 1e9) / 1e9;
+  return std::fabs(snapped - t) <= 1e-12 * std::max(t, 1.0) ? snapped : t;
+}
+
 RotorPerformance steady_at(const SimulationCase& c, double t, double omega) {
   const Inputs in = inputs_at(c, t);
   BemOptions o = c.options;
@@ -34,7 +40,7 @@ double free_rotor_equilibrium(const SimulationCase& c, double t) {
 }
 
 std::vector<EventSummary> schedule_events(const SimulationCase& c) {
-  const double end = static_cast<double>(step_count(c.time)) * c.time.step;
+  const double end = step_time(step_count(c.time), c.time.step);
   struct Named {
     const char* name;
     const Schedule* s;
@@ -84,7 +90,7 @@ void set_targets(const SimulationCase& c, EventSummary& e, std::vector<ResponseT
 SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   const auto wall0 = std::chrono::steady_clock::now();
   const long steps = step_count(c.time);
-  const double dt = c.time.step, end = static_cast<double>(steps) * dt;
+  const double dt = c.time.step, end = step_time(steps, dt);
 
   SimulationSummary sum;
   sum.steps = steps;
@@ -121,7 +127,7 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   Outputs out = outputs(p, in, s, ws);
   record(0, out);
   for (long n = 1; n <= steps; ++n) {
-    const Inputs next = inputs_at(c, static_cast<double>(n) * dt);
+    const Inputs next = inputs_at(c, step_time(n, dt));
     advance(p, out, next, s, ws);
     out = outputs(p, next, s, ws);
     record(n, out);

@@ -18,8 +18,9 @@ struct RunHooks {
 
 SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks = {});
 
-// Number of steps of the run.
+// Number of steps of the run, and the time of step n.
 long step_count(const TimeSettings& t);
+double step_time(long n, double step);
 
 // The steady solution (model.md §3, §6) at the conditions prescribed at time t, with the case's model
 // switches, at rotor speed omega.

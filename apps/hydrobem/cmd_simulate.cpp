@@ -1,0 +1,144 @@
+// hydrobem simulate: the unsteady BEM with Øye's dynamic wake on a body-fixed disc mesh (model.md §7),
+// time series streamed as CSV, a JSON summary of statistics and step responses.
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cli_common.hpp"
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/output.hpp"
+#include "hydrobem/io/simulation_case.hpp"
+#include "hydrobem/unsteady/run.hpp"
+
+namespace hydrobem::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string case_file, output = "-";
+  std::optional<std::string> summary;
+  int threads = 0;
+  bool progress = false;
+};
+
+std::string header() {
+  std::string h;
+  for (std::size_t c = 0; c < channel_count; ++c) h += std::string(c ? "," : "") + channel_info(c).name;
+  return h + "\n";
+}
+
+// NaN (unavailable or never settled) becomes null.
+nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
+
+nlohmann::ordered_json response(const Response& r, double scale) {
+  return {{"steady", number(r.target * scale)},
+          {"before", number(r.before * scale)},
+          {"value_after", number(r.value_after * scale)},
+          {"settling_time_5pct_s", number(r.settle_5)},
+          {"settling_time_1pct_s", number(r.settle_1)},
+          {"peak_overshoot", number(r.overshoot * scale)},
+          {"peak_overshoot_fraction_of_change", number(r.overshoot_fraction)}};
+}
+
+// Schedule names as the case file spells them, with the unit conversion of their values.
+std::pair<std::string, double> schedule_key(const std::string& name) {
+  const double rad_deg = 180.0 / pi;
+  if (name == "rotor_speed") return {"rotor_speed_rpm", 30.0 / pi};
+  if (name == "current_speed") return {"current_speed_mps", 1.0};
+  return {name + "_deg", rad_deg};
+}
+
+nlohmann::ordered_json event(const EventSummary& e, bool free_rotor) {
+  nlohmann::ordered_json j;
+  j["time_s"] = e.time;
+  nlohmann::ordered_json changes = nlohmann::ordered_json::object();
+  for (const auto& c : e.changes) {
+    const auto [key, scale] = schedule_key(c.schedule);
+    changes[key] = {{"before", c.before * scale}, {"after", c.after * scale}};
+  }
+  if (!e.changes.empty()) j["changes"] = changes;
+  j["steady_rpm"] = number(e.steady_omega * 30.0 / pi);
+  j["steady_converged"] = e.steady_converged;
+  j["power_W"] = response(e.power, 1.0);
+  j["thrust_N"] = response(e.thrust, 1.0);
+  if (free_rotor) j["rpm"] = response(e.rpm, 30.0 / pi);
+  return j;
+}
+
+std::string summary_json(const SimulationCase& c, const SimulationSummary& s) {
+  nlohmann::ordered_json j;
+  j["steps"] = s.steps;
+  j["step_s"] = c.time.step;
+  j["duration_s"] = static_cast<double>(s.steps) * c.time.step;
+  j["window_s"] = {s.window_t0, s.window_t1};
+  nlohmann::ordered_json ch = nlohmann::ordered_json::object();
+  for (std::size_t k = 1; k < channel_count; ++k) {  // every channel but time
+    const ChannelStats& st = s.channels[k];
+    ch[channel_info(k).name] = {{"mean", number(st.mean)}, {"std", number(st.std)}, {"min", number(st.min)},
+                                {"max", number(st.max)}};
+  }
+  j["channels"] = ch;
+  if (s.has_start_up) j["start_up"] = event(s.start_up, c.rotor_dof.has_value());
+  nlohmann::ordered_json events = nlohmann::ordered_json::array();
+  for (const auto& e : s.events) events.push_back(event(e, c.rotor_dof.has_value()));
+  j["events"] = events;
+  j["unconverged_node_solves"] = s.unconverged_solves;
+  j["wall_time_s"] = s.wall_time_s;
+  j["steps_per_second"] = s.wall_time_s > 0.0 ? static_cast<double>(s.steps) / s.wall_time_s : 0.0;
+  return j.dump(2) + "\n";
+}
+
+int run(const SimulateArgs& a) {
+  const SimulationCase c = io::read_simulation_case(a.case_file);  // every problem before any step
+  set_threads(a.threads);
+  io::OutputFile series(a.output);
+  std::optional<io::OutputFile> summary;
+  if (a.summary) summary.emplace(*a.summary);
+  std::string buffer = header();
+  Progress progress("simulate", static_cast<std::size_t>(step_count(c.time)), a.progress);
+  RunHooks hooks;
+  hooks.row = [&](const Outputs& o) {
+    for (std::size_t k = 0; k < channel_count; ++k) {
+      if (k) buffer += ',';
+      append_cell(buffer, o.value[k] * channel_info(k).scale);
+    }
+    buffer += '\n';
+    if (buffer.size() > (1u << 16)) {  // stream: memory stays flat in the run's length
+      series.write(buffer);
+      buffer.clear();
+    }
+  };
+  hooks.progress = [&](long done, long) { progress.update(static_cast<std::size_t>(done)); };
+  const SimulationSummary s = simulate(c, hooks);
+  progress.finish();
+  series.write(buffer);
+  if (s.unconverged_solves > 0)
+    std::fprintf(stderr, "hydrobem simulate: warning: %ld node solves did not converge (their nodes kept their last W)\n",
+                 s.unconverged_solves);
+  if (summary) summary->write(summary_json(c, s));
+  series.commit();
+  if (summary) summary->commit();
+  return 0;
+}
+
+}  // namespace
+
+Command add_simulate(CLI::App& root) {
+  CLI::App* app = root.add_subcommand("simulate", "Unsteady BEM with Øye's dynamic wake: time series of power, loads and induction");
+  auto args = std::make_shared<SimulateArgs>();
+  app->add_option("case", args->case_file, "Case file (JSON, schema_version 1)")->required();
+  app->add_option("-o,--output", args->output, "Time series CSV (default: standard output)");
+  app->add_option("--summary", args->summary, "Summary JSON: channel statistics over the window, step responses");
+  app->add_option("--threads", args->threads, "Threads (default: all cores); outputs are the same for any count")
+      ->check(CLI::Range(0, 1024));
+  app->add_flag("--progress", args->progress, "Progress on stderr (shown on a terminal anyway after 2 s)");
+  app->footer(
+      "Model (model.md §7): induced velocities on a mesh of the rotor's analysis elements x mesh.azimuths nodes fixed to\n"
+      "the turbine, driven by the blade-element/momentum balance (item 4) through Øye's filter (item 5); blade elements\n"
+      "read them by linear interpolation in azimuth, with the skewed-wake factor (item 6). Rows every time.output_every\n"
+      "steps; SI units, angles in degrees; empty cells are unavailable values (no cp_min, no rotor inertia).");
+  return {app, [args] { return run(*args); }};
+}
+
+}  // namespace hydrobem::cli
