@@ -383,6 +383,9 @@ SimulationCase read_simulation_case(const std::string& path) {
   if (const auto v = choice<InitialWake>(root, "initial_wake", false, {{"zero", InitialWake::zero}, {"steady", InitialWake::steady}}))
     c.initial_wake = *v;
   c.dynamic_wake = root.boolean("dynamic_wake", false).value_or(true);
+  if (const auto v = choice<MomentumSpeed>(root, "momentum", false,
+                                           {{"normal", MomentumSpeed::normal}, {"total", MomentumSpeed::total}}))
+    c.momentum = *v;
   read_options(root, c.options);
 
   // The rotor speed is scheduled or free: exactly one of the two keys.

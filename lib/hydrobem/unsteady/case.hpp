@@ -15,6 +15,12 @@ namespace hydrobem {
 
 enum class InitialWake { zero, steady };
 
+// The speed of the momentum balance of model.md §7 item 4 (and of a = −W_n/speed): the flow normal to the
+// rotor, |V0'·n + f_g W_n| (default; the steady §3/§6 balance, so steady and unsteady yawed results agree,
+// as AeroDyn's DBEMT does), or the total |V0' + f_g n (n·W)| (Hansen's and the seed thesis' Glauert form,
+// which in yaw induces less and loses less power). Identical in axial flow.
+enum class MomentumSpeed { normal, total };
+
 struct TimeSettings {
   double step = 0.01;       // Δt (s)
   double duration = 10.0;   // s; the run has round(duration / step) steps
@@ -31,6 +37,7 @@ struct SimulationCase {
   int azimuths = 36;  // mesh nodes per radius
   InitialWake initial_wake = InitialWake::steady;
   bool dynamic_wake = true;
+  MomentumSpeed momentum = MomentumSpeed::normal;
   Schedule rotor_speed = Schedule::constant(0.0);  // Ω (rad/s), unused when rotor_dof is set
   Schedule pitch = Schedule::constant(0.0);        // rad
   Schedule current_speed = Schedule::constant(2.0);// m/s at the hub, undisturbed

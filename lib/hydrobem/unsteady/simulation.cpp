@@ -152,7 +152,7 @@ void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, st
   const PointFlow pf = point_flow(p, k, i, f);
   ws.vx0[m] = pf.v.vx;
   ws.vy0[m] = pf.v.vy;
-  ws.speed[m] = pf.speed;
+  ws.speed[m] = p.sim->momentum == MomentumSpeed::total ? pf.speed : std::fabs(pf.v.vx);
 }
 
 void mark_flows(Workspace& ws, const Inputs& in, double omega) {
@@ -211,7 +211,7 @@ void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed,
   double fg = 1.0;  // Glauert/Spera's f_g (model.md §7 item 4), the "spera" branch of §3
   const double a = -wn / speed, ac = o.spera_ac;
   if (o.high_induction == HighInduction::spera && a > ac) fg = (ac / a) * (2.0 - ac / a);
-  // |V0' + f_g n (n·W)| with V0'·n = v0.vx.
+  // |V0' + f_g n (n·W)| with V0'·n = v0.vx; |v0.vx + f_g W_n| when speed = |v0.vx|.
   const double den = std::sqrt(std::max(speed * speed + fg * wn * (2.0 * v0.vx + fg * wn), 0.0));
   if (!(den > 0.0)) return;
   const double scale = -s.blades / (4.0 * pi * fluid.density * s.r * F * den);
@@ -273,7 +273,8 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
   const std::size_t n = p.radii * p.azimuths;
   for (auto* v : {&s.wn, &s.wt, &s.wn_int, &s.wt_int, &s.wn_qs, &s.wt_qs}) v->assign(n, 0.0);
   s.hint.assign(n, 0);
-  if (c.initial_wake == InitialWake::steady)
+  // Without the dynamic wake every step is quasi-steady, the first included (model.md §7 item 9).
+  if (c.initial_wake == InitialWake::steady || !c.dynamic_wake)
     s.mean_axial_induction = solve_mesh(p, at0, s.omega, s, ws);
   else  // a zero wake: only the inflow, for ā (= 0)
     s.mean_axial_induction =

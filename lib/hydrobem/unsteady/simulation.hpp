@@ -49,7 +49,7 @@ struct State {
 
 // Scratch space of one run (allocated once): node inflow and one blade's element states.
 struct Workspace {
-  std::vector<double> vx0, vy0, speed;  // undisturbed local inflow per node, |V0'|
+  std::vector<double> vx0, vy0, speed;  // undisturbed local inflow per node, its momentum speed (MomentumSpeed)
   bool flows_valid = false;             // vx0, vy0, speed hold the inflow of `flows_at` (a fixed body)
   Inputs flows_at;
   double flows_omega = 0.0;
@@ -60,7 +60,8 @@ struct Workspace {
 };
 Workspace make_workspace(const Parameters& p);
 
-// The state at t = 0: a zero wake, or the steady §3 solution of every node (model.md §7 item 5).
+// The state at t = 0: a zero wake, or the steady §3 solution of every node (model.md §7 item 5; always
+// the latter without the dynamic wake).
 State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws);
 
 // t_n → t_{n+1}: Ω (scheduled, or I dΩ/dt = Q − Q_gen with Q from `now_out`), azimuth, then the mesh:
@@ -79,7 +80,8 @@ struct NodeInflow {
 NodeInflow node_inflow(const Parameters& p, const Inputs& in, double omega, std::size_t i, std::size_t j);
 
 // Øye's W_qs at one node from its W (model.md §7 item 4): the blade-element force over the momentum
-// mass flux 4πρrF|V0' + f_g n (n·W)|. `hint`: the polar lookup's segment (in/out).
+// mass flux 4πρrF|V0' + f_g n (n·W)|, `speed` = |V0'| (MomentumSpeed::total) or |V0'·n| (normal: then the
+// same expression is |V0'·n + f_g W_n|). `hint`: the polar lookup's segment (in/out).
 void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed, double wn, double wt,
                             const Fluid& fluid, const BemOptions& o, std::size_t& hint, double& qs_n, double& qs_t);
 
