@@ -359,16 +359,20 @@ void StartingGuesses::record(std::size_t i, const ElementState& state) {
 
 ElementState loads_at(const BladeSection& s, LocalInflow v, LocalInflow rel, const Fluid& fluid, ReynoldsBasis basis,
                       std::size_t alpha_segment) {
-  Induction in;
-  const double wx = rel.vx, wy = rel.vy, w = std::sqrt(wx * wx + wy * wy);
-  in.phi = std::atan2(wx, wy);
-  if (w > 0.0) in.sin_phi = wx / w, in.cos_phi = wy / w;  // φ's sine and cosine, without evaluating them
-  in.alpha = in.phi - s.theta;
+  const double w = std::sqrt(rel.vx * rel.vx + rel.vy * rel.vy);
   const double re = reynolds(s, basis == ReynoldsBasis::induced ? w : std::sqrt(v.vx * v.vx + v.vy * v.vy), fluid);
-  in.alpha_segment = alpha_segment;
-  s.polar->lift_drag(in.alpha, s.polar->rows(re), in.cl, in.cd, in.alpha_segment);
-  // state_from's W is vx(1 − a), vy(1 + a') with a = a' = 0: the relative velocity itself.
-  return state_from(s, rel, in, re, fluid, ElementStatus::converged);
+  const SectionForces f = section_forces(s, rel, re, fluid, alpha_segment);
+  ElementState st;
+  st.phi = f.phi;
+  st.alpha = f.alpha;
+  st.cl = f.cl;
+  st.cd = f.cd;
+  st.re = re;
+  st.alpha_segment = alpha_segment;
+  st.inflow_speed = f.speed;
+  st.normal_force = f.normal;
+  st.tangential_force = f.tangential;
+  return st;
 }
 
 ElementState element_loads(const BladeSection& s, LocalInflow v, double a, double ap, const Fluid& fluid,

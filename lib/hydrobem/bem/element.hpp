@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hydrobem/bem/options.hpp"
+#include "hydrobem/core/atan2.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/inflow/fluid.hpp"
 
@@ -119,6 +120,32 @@ class StartingGuesses {
   PhiGuess last_;
   double last_error_ = std::nan("");
 };
+
+// A section's forces at relative velocity w (vx, vy including any induced velocity): φ = atan2(w.vx, w.vy),
+// α = φ − θ, cl and cd at Reynolds number re, N' = cn ½ρW²c and T' = ct ½ρW²c (model.md §3, §7 item 3).
+// The per-node kernel of the unsteady model; `alpha_segment` (in/out) is the polar lookup's hint.
+struct SectionForces {
+  double phi = 0.0, alpha = 0.0, cl = 0.0, cd = 0.0;
+  double speed = 0.0;             // W (m/s)
+  double sin_phi = 0.0, cos_phi = 0.0;  // 0 and 0 when W = 0
+  double normal = 0.0, tangential = 0.0;  // N/m
+};
+inline SectionForces section_forces(const BladeSection& s, LocalInflow w, double re, const Fluid& fluid,
+                                    std::size_t& alpha_segment) {
+  SectionForces f;
+  f.speed = std::sqrt(w.vx * w.vx + w.vy * w.vy);
+  f.phi = atan2_accurate(w.vx, w.vy);
+  f.alpha = f.phi - s.theta;
+  s.polar->lift_drag(f.alpha, s.polar->rows(re), f.cl, f.cd, alpha_segment);
+  if (!(f.speed > 0.0)) return f;
+  const double inv = 1.0 / f.speed, q = 0.5 * fluid.density * f.speed * s.chord;  // ½ρW²c / W
+  f.sin_phi = w.vx * inv;
+  f.cos_phi = w.vy * inv;
+  // cn ½ρW²c = (cl cos φ + cd sin φ) ½ρW²c = (cl w.vy + cd w.vx) ½ρWc, and likewise for ct.
+  f.normal = (f.cl * w.vy + f.cd * w.vx) * q;
+  f.tangential = (f.cl * w.vx - f.cd * w.vy) * q;
+  return f;
+}
 
 // Loads at a given relative velocity `w` (vx, vy already including any induced velocity; no solve): φ, α,
 // cl, cd and N', T' (model.md §3, §7 item 3). `v`: the undisturbed local inflow, for the Reynolds number of

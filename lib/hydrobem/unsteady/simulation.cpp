@@ -197,17 +197,21 @@ void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed,
                             const Fluid& fluid, const BemOptions& o, std::size_t& hint, double& qs_n, double& qs_t) {
   qs_n = qs_t = 0.0;
   const LocalInflow rel{v0.vx + wn, v0.vy - wt};
-  const ElementState e = loads_at(s, v0, rel, fluid, o.reynolds, hint);
-  hint = e.alpha_segment;
-  const double W = e.inflow_speed;
+  // The Reynolds number as loads_at takes it (model.md §3); a polar without Re dependence needs none.
+  double re = 0.0;
+  if (s.polar->re_dependent()) {
+    const LocalInflow& basis = o.reynolds == ReynoldsBasis::induced ? rel : v0;
+    re = std::sqrt(basis.vx * basis.vx + basis.vy * basis.vy) * s.chord / fluid.kinematic_viscosity;
+  }
+  const SectionForces e = section_forces(s, rel, re, fluid, hint);
+  const double W = e.speed;
   if (!(W > 0.0) || !(speed > 0.0)) return;  // no flow through the node: nothing to induce
-  const double sp = rel.vx / W, cp = rel.vy / W;
-  const double F = loss_factor(s, sp, o);
+  const double F = loss_factor(s, e.sin_phi, o);
   if (!(F > 0.0)) return;  // at the tip (or hub) with that loss on: no load, no induction
-  const double q = 0.5 * fluid.density * W * W * s.chord;
-  // Without drag in the induction, the lift alone drives it (Hansen's form of item 4).
-  const double pn = o.drag_in_induction ? e.normal_force : q * e.cl * cp;
-  const double pt = o.drag_in_induction ? e.tangential_force : q * e.cl * sp;
+  // Without drag in the induction, the lift alone drives it (Hansen's form of item 4): L cos φ, L sin φ.
+  const double q = 0.5 * fluid.density * W * s.chord;  // ½ρW²c / W
+  const double pn = o.drag_in_induction ? e.normal : e.cl * rel.vy * q;
+  const double pt = o.drag_in_induction ? e.tangential : e.cl * rel.vx * q;
   double fg = 1.0;  // Glauert/Spera's f_g (model.md §7 item 4), the "spera" branch of §3
   const double a = -wn / speed, ac = o.spera_ac;
   if (o.high_induction == HighInduction::spera && a > ac) fg = (ac / a) * (2.0 - ac / a);
