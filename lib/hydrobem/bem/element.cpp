@@ -16,17 +16,6 @@ BladeSection section(const Rotor& rotor, std::size_t i, double pitch) {
 
 namespace {
 
-// Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17. For
-// e = exp(−x) < 0.01, acos(e) = π/2 − asin(e) with asin's series to e⁷ (the next term, 35e⁹/1152, is below
-// 1e-19): the same double, without acos.
-inline double prandtl(double x) {
-  if (x > 40.0) return 1.0;
-  const double e = std::exp(-x);
-  if (e >= 0.01) return (2.0 / pi) * std::acos(e);
-  const double e2 = e * e;
-  return 1.0 - (2.0 / pi) * e * (1.0 + e2 * (1.0 / 6.0 + e2 * (3.0 / 40.0 + e2 * (5.0 / 112.0))));
-}
-
 // F = 0 exactly: an element at the tip (or hub) with that loss on carries no load.
 bool unloaded(const BladeSection& s, const BemOptions& o) {
   return (o.tip_loss && s.r >= s.tip_radius) || (o.hub_loss && s.r <= s.hub_radius);
@@ -104,8 +93,7 @@ class Residual {
   Residual(const BladeSection& s, LocalInflow v, double re, const BemOptions& o, std::size_t alpha_segment = 0)
       : hint_(alpha_segment), s_(s), o_(o), rows_(s.polar->rows(re)), inv_lambda_r_(v.vx / v.vy),
         sigma_p_(s.blades * s.chord / (2.0 * pi * s.r)),
-        tip_x_(o.tip_loss ? s.blades * (s.tip_radius - s.r) / (2.0 * s.r) : -1.0),
-        hub_x_(o.hub_loss && s.hub_radius > 0.0 ? s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) : -1.0) {}
+        loss_(loss_geometry(s, o)) {}
 
   Induction operator()(double phi) const {
     Induction in;
@@ -124,11 +112,7 @@ class Residual {
     in.cos_phi = cp;
     const double cd_i = o_.drag_in_induction ? in.cd : 0.0;
     const double cn = in.cl * cp + cd_i * sp, ct = in.cl * sp - cd_i * cp;
-    const double inv_sp = 1.0 / std::fabs(sp);
-    double F = 1.0;
-    if (tip_x_ >= 0.0) F *= prandtl(tip_x_ * inv_sp);
-    if (hub_x_ >= 0.0) F *= prandtl(hub_x_ * inv_sp);
-    in.F = std::max(F, 1e-12);  // keeps k finite an ulp away from the tip, where acos(exp(−x)) rounds to 0
+    in.F = std::max(loss_factor(loss_, sp), 1e-12);  // keeps k finite an ulp away from the tip, where acos(exp(−x)) rounds to 0
     in.k = sigma_p_ * cn / (4.0 * in.F * sp * sp);
     in.kp = o_.wake_rotation ? sigma_p_ * ct / (4.0 * in.F * sp * cp) : 0.0;
     in.ap = in.kp / (1.0 - in.kp);
@@ -146,17 +130,21 @@ class Residual {
   const BladeSection& s_;
   const BemOptions& o_;
   ElementPolar::ReRows rows_;  // the Re rows of the polar, located once
-  double inv_lambda_r_, sigma_p_, tip_x_, hub_x_;
+  double inv_lambda_r_, sigma_p_;
+  LossGeometry loss_;
 };
 
 }  // namespace
 
+LossGeometry loss_geometry(const BladeSection& s, const BemOptions& o) {
+  LossGeometry g;
+  if (o.tip_loss) g.tip_x = s.blades * (s.tip_radius - s.r) / (2.0 * s.r);
+  if (o.hub_loss && s.hub_radius > 0.0) g.hub_x = s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius);
+  return g;
+}
+
 double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o) {
-  const double inv_sp = 1.0 / std::fabs(sin_phi);  // same arithmetic as the residual's
-  double F = 1.0;
-  if (o.tip_loss) F *= prandtl(s.blades * (s.tip_radius - s.r) / (2.0 * s.r) * inv_sp);
-  if (o.hub_loss && s.hub_radius > 0.0) F *= prandtl(s.blades * (s.r - s.hub_radius) / (2.0 * s.hub_radius) * inv_sp);
-  return F;
+  return loss_factor(loss_geometry(s, o), sin_phi);
 }
 
 double axial_induction(double k, double F, const BemOptions& o) { return induction_from(k, F, o); }

@@ -4,6 +4,7 @@
 // and design (§9) models call these with their own local velocities.
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 #include "hydrobem/bem/options.hpp"
@@ -65,6 +66,32 @@ struct ElementState {
            status != ElementStatus::reynolds_unconverged;
   }
 };
+
+// Prandtl's factor (2/π) acos(exp(−x)); exactly 1.0 in double precision once exp(−x) < 1e-17. For
+// e = exp(−x) < 0.01, acos(e) = π/2 − asin(e) with asin's series to e⁷ (the next term, 35e⁹/1152, is below
+// 1e-19): the same double, without acos.
+inline double prandtl(double x) {
+  if (x > 40.0) return 1.0;
+  const double e = std::exp(-x);
+  if (e >= 0.01) return (2.0 / std::numbers::pi) * std::acos(e);
+  const double e2 = e * e;
+  return 1.0 - (2.0 / std::numbers::pi) * e * (1.0 + e2 * (1.0 / 6.0 + e2 * (3.0 / 40.0 + e2 * (5.0 / 112.0))));
+}
+
+// The φ-independent parts of Prandtl's arguments (model.md §3): x_tip = B(R − r)/(2r) and
+// x_hub = B(r − R_hub)/(2 R_hub), so that F = prandtl(x_tip/|sin φ|) prandtl(x_hub/|sin φ|); negative: off.
+struct LossGeometry {
+  double tip_x = -1.0, hub_x = -1.0;
+};
+LossGeometry loss_geometry(const BladeSection& s, const BemOptions& o);
+
+inline double loss_factor(const LossGeometry& g, double sin_phi) {
+  const double inv_sp = 1.0 / std::fabs(sin_phi);
+  double F = 1.0;
+  if (g.tip_x >= 0.0) F *= prandtl(g.tip_x * inv_sp);
+  if (g.hub_x >= 0.0) F *= prandtl(g.hub_x * inv_sp);
+  return F;
+}
 
 // Prandtl tip × hub loss at |sin φ| (model.md §3); 1 where the switches are off.
 double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o);

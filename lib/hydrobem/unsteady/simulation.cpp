@@ -45,6 +45,7 @@ Parameters make_parameters(const SimulationCase& c) {
   for (std::size_t i = 0; i < p.radii; ++i) {
     p.area_weight.push_back(total > 0.0 ? rotor.elements[i].r * p.span_weight[i] / total : 0.0);
     p.tau2_ratio.push_back(oye_tau2_ratio(rotor.elements[i].r / rotor.tip_radius));
+    p.loss.push_back(loss_geometry(section(rotor, i, 0.0), c.options));
   }
   return p;
 }
@@ -193,7 +194,7 @@ NodeInflow node_inflow(const Parameters& p, const Inputs& in, double omega, std:
   return {pf.v, pf.speed};
 }
 
-void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed, double wn, double wt,
+void quasi_steady_induction(const BladeSection& s, const LossGeometry& loss, LocalInflow v0, double speed, double wn, double wt,
                             const Fluid& fluid, const BemOptions& o, std::size_t& hint, double& qs_n, double& qs_t) {
   qs_n = qs_t = 0.0;
   const LocalInflow rel{v0.vx + wn, v0.vy - wt};
@@ -206,7 +207,7 @@ void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed,
   const SectionForces e = section_forces(s, rel, re, fluid, hint);
   const double W = e.speed;
   if (!(W > 0.0) || !(speed > 0.0)) return;  // no flow through the node: nothing to induce
-  const double F = loss_factor(s, e.sin_phi, o);
+  const double F = loss_factor(loss, e.sin_phi);
   if (!(F > 0.0)) return;  // at the tip (or hub) with that loss on: no load, no induction
   // Without drag in the induction, the lift alone drives it (Hansen's form of item 4): L cos φ, L sin φ.
   const double q = 0.5 * fluid.density * W * s.chord;  // ½ρW²c / W
@@ -311,7 +312,7 @@ void advance(const Parameters& p, const Outputs& now_out, const Inputs& next, St
   const Fluid& fluid = c.env.fluid;
   const auto filter = [&](std::size_t i, std::size_t m, LocalInflow v, double speed) {
     double qn, qt;
-    quasi_steady_induction(section(c.rotor, i, next.pitch), v, speed, s.wn[m], s.wt[m], fluid, c.options, s.hint[m], qn, qt);
+    quasi_steady_induction(section(c.rotor, i, next.pitch), p.loss[i], v, speed, s.wn[m], s.wt[m], fluid, c.options, s.hint[m], qn, qt);
     oye_update(step, ws.decay2[i], qn, s.wn_qs[m], s.wn_int[m], s.wn[m]);
     oye_update(step, ws.decay2[i], qt, s.wt_qs[m], s.wt_int[m], s.wt[m]);
     s.wn_qs[m] = qn;
@@ -359,7 +360,7 @@ Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace
       const BladeSection sec = section(rotor, i, in.pitch);
       ElementState& e = ws.blade[i];
       e = loads_at(sec, pf.v, {pf.v.vx + wn, pf.v.vy - wt}, fluid, c.options.reynolds);
-      if (!(loss_factor(sec, 1.0, c.options) > 0.0)) {  // at the tip (or hub) with that loss on
+      if (!(loss_factor(p.loss[i], 1.0) > 0.0)) {  // at the tip (or hub) with that loss on
         e.normal_force = e.tangential_force = 0.0;
         e.status = ElementStatus::unloaded;
       }

@@ -30,6 +30,7 @@ struct Parameters {
   std::vector<double> span_weight;       // ∫ f dr = Σ_i span_weight_i f_i (model.md §3's trapezoid)
   std::vector<double> area_weight;       // per radius, r_i span_weight_i / Σ: area averages over the disc
   std::vector<double> tau2_ratio;        // τ2/τ1 per radius (model.md §7 item 5)
+  std::vector<LossGeometry> loss;        // Prandtl's arguments per radius
 };
 Parameters make_parameters(const SimulationCase& c);
 
@@ -82,7 +83,7 @@ NodeInflow node_inflow(const Parameters& p, const Inputs& in, double omega, std:
 // Øye's W_qs at one node from its W (model.md §7 item 4): the blade-element force over the momentum
 // mass flux 4πρrF|V0' + f_g n (n·W)|, `speed` = |V0'| (MomentumSpeed::total) or |V0'·n| (normal: then the
 // same expression is |V0'·n + f_g W_n|). `hint`: the polar lookup's segment (in/out).
-void quasi_steady_induction(const BladeSection& s, LocalInflow v0, double speed, double wn, double wt,
+void quasi_steady_induction(const BladeSection& s, const LossGeometry& loss, LocalInflow v0, double speed, double wn, double wt,
                             const Fluid& fluid, const BemOptions& o, std::size_t& hint, double& qs_n, double& qs_t);
 
 }  // namespace hydrobem
