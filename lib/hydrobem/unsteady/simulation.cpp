@@ -46,6 +46,7 @@ Parameters make_parameters(const SimulationCase& c) {
     p.area_weight.push_back(total > 0.0 ? rotor.elements[i].r * p.span_weight[i] / total : 0.0);
     p.tau2_ratio.push_back(oye_tau2_ratio(rotor.elements[i].r / rotor.tip_radius));
     p.loss.push_back(loss_geometry(section(rotor, i, 0.0), c.options));
+    p.unloaded.push_back(!(loss_factor(p.loss.back(), 1.0) > 0.0));
   }
   return p;
 }
@@ -58,7 +59,10 @@ Workspace make_workspace(const Parameters& p) {
   ws.speed.assign(n, 0.0);
   ws.column_sum.assign(p.azimuths, 0.0);
   ws.column_unconverged.assign(p.azimuths, 0);
-  ws.blade.resize(p.radii);
+  const std::size_t B = static_cast<std::size_t>(p.sim->rotor.blades);
+  ws.blade.assign(B, std::vector<ElementState>(p.radii));
+  ws.blade_loads.assign(B, BladeLoads{});
+  ws.blade_margin.assign(B, 0.0);
   ws.decay2.assign(p.radii, 0.0);
   return ws;
 }
@@ -322,6 +326,56 @@ void advance(const Parameters& p, const Outputs& now_out, const Inputs& next, St
   s.mean_axial_induction = sweep_mesh(p, next, omega, s, ws, [&] { return filter; });
 }
 
+namespace {
+
+// Blade b's element states, loads and smallest cavitation margin (NaN: unavailable) at the state's time
+// (model.md §7 items 3, 6, 7; §5 at each element's actual depth).
+void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, const State& s, int b, double skew,
+                   double psi_w, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  const Rotor& rotor = c.rotor;
+  const Fluid& fluid = c.env.fluid;
+  const bool cavitation = c.env.site.hub_depth.has_value();
+  const double n_psi = static_cast<double>(p.azimuths);
+  const double psi_b = s.psi + 2.0 * pi * b / rotor.blades;
+  const ElementFrame f = unit_frame(p, std::cos(psi_b), std::sin(psi_b));
+  double u = psi_b / (2.0 * pi) * n_psi;  // position on the mesh, in node spacings
+  u -= n_psi * std::floor(u / n_psi);
+  std::size_t j0 = static_cast<std::size_t>(u);
+  const double t = u - static_cast<double>(j0);
+  if (j0 >= p.azimuths) j0 = 0;
+  const std::size_t j1 = j0 + 1 == p.azimuths ? 0 : j0 + 1;
+  const double factor_psi = skew * std::cos(psi_b - psi_w);
+  std::vector<ElementState>& el = ws.blade[static_cast<std::size_t>(b)];
+  double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
+  for (std::size_t i = 0; i < p.radii; ++i) {
+    const PointFlow pf = point_flow(p, k, i, f);
+    const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
+    const double factor = 1.0 + factor_psi * rotor.elements[i].r;
+    const double wn = factor * (s.wn[m0] + t * (s.wn[m1] - s.wn[m0]));
+    const double wt = factor * (s.wt[m0] + t * (s.wt[m1] - s.wt[m0]));
+    ElementState& e = el[i];
+    e = loads_at(section(rotor, i, in.pitch), pf.v, {pf.v.vx + wn, pf.v.vy - wt}, fluid, c.options.reynolds);
+    if (p.unloaded[i]) {
+      e.normal_force = e.tangential_force = 0.0;
+      e.status = ElementStatus::unloaded;
+    }
+    if (std::isnan(margin) || e.status == ElementStatus::unloaded || !(e.inflow_speed > 0.0)) continue;
+    const double cp_min = rotor.elements[i].polar.cp_min_at(e.alpha, e.re, e.alpha_segment);
+    if (std::isnan(cp_min)) {
+      margin = std::nan("");  // the polar has no cp_min (at this α)
+      continue;
+    }
+    const double depth = *c.env.site.hub_depth - pf.height;
+    margin = std::min(margin, cavitation_margin(cavitation_number(fluid, depth, e.inflow_speed), cp_min,
+                                                c.options.cavitation_safety_factor));
+  }
+  ws.blade_loads[static_cast<std::size_t>(b)] = blade_loads(rotor, f, el);
+  ws.blade_margin[static_cast<std::size_t>(b)] = margin;
+}
+
+}  // namespace
+
 Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) {
   const SimulationCase& c = *p.sim;
   const Rotor& rotor = c.rotor;
@@ -335,50 +389,21 @@ Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace
   const double chi = std::min((1.0 + 0.6 * s.mean_axial_induction) * gamma, 0.5 * pi);
   const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / rotor.tip_radius;
   const double psi_w = std::atan2(-hub[1], hub[2]);  // the downwind-most side
-  const bool cavitation = c.env.site.hub_depth.has_value();
-  const double n_psi = static_cast<double>(p.azimuths);
-
-  Outputs o;
+  // Blades in parallel (each writes its own slots), summed in blade order.
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < rotor.blades; ++b) blade_outputs(p, k, in, s, b, skew, psi_w, ws);
   BladeLoads total;
-  double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
-  for (int b = 0; b < rotor.blades; ++b) {
-    const double psi_b = s.psi + 2.0 * pi * b / rotor.blades;
-    const ElementFrame f = unit_frame(p, std::cos(psi_b), std::sin(psi_b));
-    double u = psi_b / (2.0 * pi) * n_psi;  // position on the mesh, in node spacings
-    u -= n_psi * std::floor(u / n_psi);
-    std::size_t j0 = static_cast<std::size_t>(u);
-    const double t = u - static_cast<double>(j0);
-    if (j0 >= p.azimuths) j0 = 0;
-    const std::size_t j1 = j0 + 1 == p.azimuths ? 0 : j0 + 1;
-    const double factor_psi = skew * std::cos(psi_b - psi_w);
-    for (std::size_t i = 0; i < p.radii; ++i) {
-      const PointFlow pf = point_flow(p, k, i, f);
-      const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
-      const double factor = 1.0 + factor_psi * rotor.elements[i].r;
-      const double wn = factor * (s.wn[m0] + t * (s.wn[m1] - s.wn[m0]));
-      const double wt = factor * (s.wt[m0] + t * (s.wt[m1] - s.wt[m0]));
-      const BladeSection sec = section(rotor, i, in.pitch);
-      ElementState& e = ws.blade[i];
-      e = loads_at(sec, pf.v, {pf.v.vx + wn, pf.v.vy - wt}, fluid, c.options.reynolds);
-      if (!(loss_factor(p.loss[i], 1.0) > 0.0)) {  // at the tip (or hub) with that loss on
-        e.normal_force = e.tangential_force = 0.0;
-        e.status = ElementStatus::unloaded;
-      }
-      if (!cavitation || std::isnan(margin) || e.status == ElementStatus::unloaded || !(e.inflow_speed > 0.0)) continue;
-      const double cp_min = rotor.elements[i].polar.cp_min_at(e.alpha, e.re, e.alpha_segment);
-      if (std::isnan(cp_min)) {
-        margin = std::nan("");  // the polar has no cp_min (at this α)
-        continue;
-      }
-      const double depth = *c.env.site.hub_depth - pf.height;
-      margin = std::min(margin, cavitation_margin(cavitation_number(fluid, depth, e.inflow_speed), cp_min,
-                                                  c.options.cavitation_safety_factor));
-    }
-    const BladeLoads bl = blade_loads(rotor, f, ws.blade);
+  double margin = std::numeric_limits<double>::infinity();
+  for (std::size_t b = 0; b < ws.blade_loads.size(); ++b) {
+    const BladeLoads& bl = ws.blade_loads[b];
     total.thrust += bl.thrust, total.fy += bl.fy, total.fz += bl.fz;
     total.torque += bl.torque, total.tilt_moment += bl.tilt_moment, total.yaw_moment += bl.yaw_moment;
-    if (b == 0) total.root_flap = bl.root_flap, total.root_edge = bl.root_edge;
+    const double m = ws.blade_margin[b];
+    margin = std::isnan(m) || std::isnan(margin) ? std::nan("") : std::min(margin, m);
   }
+  total.root_flap = ws.blade_loads[0].root_flap;
+  total.root_edge = ws.blade_loads[0].root_edge;
+  Outputs o;
   const double R = rotor.disc_radius(), area = pi * R * R, q = 0.5 * fluid.density * area * in.speed * in.speed;
   o[Channel::time] = s.time;
   o[Channel::azimuth] = s.psi < 0.0 ? s.psi + 2.0 * pi : s.psi;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hydrobem/bem/element.hpp"
+#include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/unsteady/case.hpp"
 #include "hydrobem/unsteady/channels.hpp"
 
@@ -31,6 +32,7 @@ struct Parameters {
   std::vector<double> area_weight;       // per radius, r_i span_weight_i / Σ: area averages over the disc
   std::vector<double> tau2_ratio;        // τ2/τ1 per radius (model.md §7 item 5)
   std::vector<LossGeometry> loss;        // Prandtl's arguments per radius
+  std::vector<char> unloaded;            // F = 0 at that radius (tip or hub with that loss on)
 };
 Parameters make_parameters(const SimulationCase& c);
 
@@ -56,7 +58,9 @@ struct Workspace {
   double flows_omega = 0.0;
   std::vector<double> decay2;           // exp(−Δt/τ2) per radius
   std::vector<double> column_sum;       // per-azimuth partial sums, reduced in a fixed order
-  std::vector<ElementState> blade;
+  std::vector<std::vector<ElementState>> blade;  // per blade
+  std::vector<BladeLoads> blade_loads;
+  std::vector<double> blade_margin;
   std::vector<long> column_unconverged;
 };
 Workspace make_workspace(const Parameters& p);
