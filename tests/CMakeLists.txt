@@ -33,5 +33,5 @@ hydrobem_test(unit_tests
 hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp)
 hydrobem_test(cli_tests cli/test_elements.cpp cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp
-  cli/cli_run.cpp)
+  cli/test_simulate_cli.cpp cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)

@@ -4,9 +4,12 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "cli_common.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/simulation_case.hpp"
 #include "hydrobem/unsteady/run.hpp"
@@ -26,6 +29,12 @@ std::string header() {
   std::string h;
   for (std::size_t c = 0; c < channel_count; ++c) h += std::string(c ? "," : "") + channel_info(c).name;
   return h + "\n";
+}
+
+// The channels whose NaN is a legitimate "unavailable" (model.md §7 item 7; polars without cp_min).
+bool may_be_unavailable(std::size_t k) {
+  const auto c = static_cast<Channel>(k);
+  return c == Channel::gyro_tilt || c == Channel::gyro_yaw || c == Channel::min_cavitation_margin;
 }
 
 // NaN (unavailable or never settled) becomes null.
@@ -100,6 +109,11 @@ int run(const SimulateArgs& a) {
   RunHooks hooks;
   hooks.row = [&](const Outputs& o) {
     for (std::size_t k = 0; k < channel_count; ++k) {
+      // Empty cells mean "unavailable" (no cp_min, no rotor inertia); any other non-finite value is a
+      // failed run, never a silently empty power or rpm cell (as curve, loads and power-curve).
+      if (!std::isfinite(o.value[k]) && !(std::isnan(o.value[k]) && may_be_unavailable(k)))
+        throw std::runtime_error(std::string("internal error: non-finite ") + channel_info(k).name + " at t = " +
+                                 message_number(o[Channel::time]) + " s");
       if (k) buffer += ',';
       append_cell(buffer, o.value[k] * channel_info(k).scale);
     }
