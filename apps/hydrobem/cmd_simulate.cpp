@@ -40,22 +40,24 @@ bool may_be_unavailable(std::size_t k) {
 // NaN (unavailable or never settled) becomes null.
 nlohmann::ordered_json number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); }
 
-nlohmann::ordered_json response(const Response& r, double scale) {
-  return {{"steady", number(r.target * scale)},
-          {"before", number(r.before * scale)},
-          {"value_after", number(r.value_after * scale)},
+// Values in SI divided by `unit` (the SI size of the reported unit), as the series' columns.
+nlohmann::ordered_json response(const Response& r, double unit) {
+  return {{"steady", number(r.target / unit)},
+          {"before", number(r.before / unit)},
+          {"value_after", number(r.value_after / unit)},
           {"settling_time_5pct_s", number(r.settle_5)},
           {"settling_time_1pct_s", number(r.settle_1)},
-          {"peak_overshoot", number(r.overshoot * scale)},
+          {"peak_overshoot", number(r.overshoot / unit)},
           {"peak_overshoot_fraction_of_change", number(r.overshoot_fraction)}};
 }
 
-// Schedule names as the case file spells them, with the unit conversion of their values.
+constexpr double rpm = 2.0 * pi / 60.0;  // rad/s per rev/min, the case file's conversion
+
+// Schedule names as the case file spells them, with the SI size of their unit.
 std::pair<std::string, double> schedule_key(const std::string& name) {
-  const double rad_deg = 180.0 / pi;
-  if (name == "rotor_speed") return {"rotor_speed_rpm", 30.0 / pi};
+  if (name == "rotor_speed") return {"rotor_speed_rpm", rpm};
   if (name == "current_speed") return {"current_speed_mps", 1.0};
-  return {name + "_deg", rad_deg};
+  return {name + "_deg", deg};
 }
 
 nlohmann::ordered_json event(const EventSummary& e, bool free_rotor) {
@@ -63,15 +65,15 @@ nlohmann::ordered_json event(const EventSummary& e, bool free_rotor) {
   j["time_s"] = e.time;
   nlohmann::ordered_json changes = nlohmann::ordered_json::object();
   for (const auto& c : e.changes) {
-    const auto [key, scale] = schedule_key(c.schedule);
-    changes[key] = {{"before", c.before * scale}, {"after", c.after * scale}};
+    const auto [key, unit] = schedule_key(c.schedule);
+    changes[key] = {{"before", c.before / unit}, {"after", c.after / unit}};
   }
   if (!e.changes.empty()) j["changes"] = changes;
-  j["steady_rpm"] = number(e.steady_omega * 30.0 / pi);
+  j["steady_rpm"] = number(e.steady_omega / rpm);
   j["steady_converged"] = e.steady_converged;
   j["power_W"] = response(e.power, 1.0);
   j["thrust_N"] = response(e.thrust, 1.0);
-  if (free_rotor) j["rpm"] = response(e.rpm, 30.0 / pi);
+  if (free_rotor) j["rpm"] = response(e.rpm, rpm);
   return j;
 }
 
@@ -115,7 +117,7 @@ int run(const SimulateArgs& a) {
         throw std::runtime_error(std::string("internal error: non-finite ") + channel_info(k).name + " at t = " +
                                  message_number(o[Channel::time]) + " s");
       if (k) buffer += ',';
-      append_cell(buffer, o.value[k] * channel_info(k).scale);
+      append_cell(buffer, o.value[k] / channel_info(k).unit);
     }
     buffer += '\n';
     if (buffer.size() > (1u << 16)) {  // stream: memory stays flat in the run's length

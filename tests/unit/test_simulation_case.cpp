@@ -496,9 +496,14 @@ TEST_CASE("simulation case: harmonic body motion", "[io][simulation_case]") {
     const auto [path, o] = load("motion-dof", with("/body_motion", json::parse(R"({"harmonic": [{"dof": "twist", "amplitude": 1, "period_s": 5}]})")));
     CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/dof", R"("roll", "pitch" or "yaw" (got "twist"))");
   }
+  SECTION("absurd amplitudes") {
+    const auto [path, o] = load("motion-amplitude", with("/body_motion", json::parse(R"({"harmonic": [{"dof": "heave", "amplitude": 1e300, "period_s": 5}, {"dof": "yaw", "amplitude": 120, "period_s": 5}]})")));
+    CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/amplitude", "must be <= 1000");
+    CHECK_PROBLEM(path, o, "/body_motion/harmonic/1/amplitude", "must be <= 90");
+  }
   SECTION("negative period") {
     const auto [path, o] = load("motion-period", with("/body_motion", json::parse(R"({"harmonic": [{"dof": "surge", "amplitude": 1, "period_s": -5}]})")));
-    CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/period_s", "must be > 0 (got -5)");
+    CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/period_s", "must be >= 0.001 (got -5)");
   }
   SECTION("missing amplitude, an empty list") {
     json c = with("/body_motion", json::parse(R"({"harmonic": [{"dof": "yaw", "period_s": 5}]})"));
@@ -638,7 +643,7 @@ TEST_CASE("simulation case: every fault of a file is reported at once", "[io][si
   CHECK_PROBLEM(path, o, "/skew", "\"pitt-peters\"");
   CHECK_PROBLEM(path, o, "/shear", "expected a number after 'power:'");
   CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/dof", "\"surge\"");
-  CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/period_s", "must be > 0");
+  CHECK_PROBLEM(path, o, "/body_motion/harmonic/0/period_s", "must be >= 0.001");
   CHECK_PROBLEM(path, o, "/colour", "unknown key");
   CHECK(o.problems.size() == 11);
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string_view>
 
 #include "hydrobem/core/constants.hpp"
@@ -46,6 +47,12 @@ MotionTable read_motion_table(const std::string& path) {
     if (!ok) continue;
     if (!table.time.empty() && !(v[0] > table.time.back()))
       p.add(where, "time_s must be strictly increasing (got " + message_number(v[0]) + " after " + message_number(table.time.back()) + ")");
+    // Translations within ±1000 m and angles within ±90°, as the case file's harmonic amplitudes.
+    for (std::size_t c = 1; c < columns.size(); ++c) {
+      const double limit = c < 4 ? 1000.0 : 90.0;
+      if (!(std::fabs(v[c]) <= limit))
+        p.add(where, std::string(columns[c]) + " must be within ±" + message_number(limit) + " (got " + message_number(v[c]) + ")");
+    }
     table.time.push_back(v[0]);
     for (std::size_t k = 0; k < 6; ++k) table.dof[k].push_back(k < 3 ? v[k + 1] : v[k + 1] * deg);
   }

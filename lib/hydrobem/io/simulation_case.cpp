@@ -34,6 +34,9 @@ struct Range {
 };
 constexpr Range positive{0.0, inf, true};
 constexpr Range non_negative{0.0, inf, false};
+// Body motion and generator limits: far beyond any moored or seabed turbine, short of numbers that overflow.
+constexpr Range translation_m{-1000.0, 1000.0}, rotation_deg{-90.0, 90.0}, motion_period_s{1e-3, 1e6};
+constexpr Range generator_k{0.0, 1e12}, generator_torque_Nm{-1e12, 1e12};
 
 std::optional<std::string> range_problem(double v, const Range& r) {
   const std::string got = " (got " + message_number(v) + ")";
@@ -176,11 +179,12 @@ RotorDof read_rotor_dof(const json& j, Problems& p) {
       p.add(go.pointer(), k ? "must give k_opt or torque_table, not both"
                             : "needs k_opt (N m s^2: Q = k_opt Omega^2, Omega in rad/s) or torque_table ([[rpm, N m], ...])");
     Generator& gen = d.generator;
-    if (k) gen.k_opt = ranged(go, "k_opt", false, non_negative).value_or(0.0);
+    if (k) gen.k_opt = ranged(go, "k_opt", false, generator_k).value_or(0.0);
     if (table) {
       gen.kind = Generator::Kind::torque_table;
       if (const auto rows = read_rows(*table, go.at("torque_table"), "rpm", "[rpm, N m]", p))
-        for (const auto [speed, torque] : *rows) {
+        for (std::size_t i = 0; const auto [speed, torque] : *rows) {
+          in_range(torque, generator_torque_Nm, go.at("torque_table") + "/" + std::to_string(i++) + "/1", p);
           gen.omega.push_back(speed * rpm);
           gen.torque.push_back(torque);
         }
@@ -216,8 +220,8 @@ HarmonicMotion read_harmonic(const json& j, const std::string& where, Problems& 
   const auto dof = choice(o, "dof", true, dof_names);
   h.dof = dof.value_or(Dof::surge);
   const bool angle = h.dof == Dof::roll || h.dof == Dof::pitch || h.dof == Dof::yaw;
-  h.amplitude = o.number("amplitude", true).value_or(0.0) * (angle ? deg : 1.0);
-  h.period = ranged(o, "period_s", true, positive).value_or(1.0);
+  h.amplitude = ranged(o, "amplitude", true, angle ? rotation_deg : translation_m).value_or(0.0) * (angle ? deg : 1.0);
+  h.period = ranged(o, "period_s", true, motion_period_s).value_or(1.0);
   h.phase = o.number("phase_deg", false).value_or(0.0) * deg;
   o.reject_unknown();
   return h;

@@ -1,6 +1,7 @@
 #pragma once
 // The output channels of a simulation, in the time series' column order (issue 7's contract). Values are
-// held in SI (rad, rad/s); `scale` converts to the column's unit (deg, rpm) at the edge.
+// held in SI (rad, rad/s); dividing by `unit` gives the column's unit (deg, rpm) at the edge, the inverse of
+// the case file's conversion, so 15° reads back as 15.
 #include <array>
 #include <cstddef>
 
@@ -15,7 +16,7 @@ constexpr std::size_t channel_count = static_cast<std::size_t>(Channel::count);
 
 struct ChannelInfo {
   const char* name;  // CSV column, SI unit suffix
-  double scale;      // column value = SI value × scale
+  double unit;       // column value = SI value / unit (the SI size of one column unit)
 };
 const ChannelInfo& channel_info(std::size_t channel);
 

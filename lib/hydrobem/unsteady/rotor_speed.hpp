@@ -14,6 +14,13 @@ struct Generator {
   std::vector<double> torque;  // N m, clamped beyond the table
 
   double torque_at(double w) const { return kind == Kind::k_opt ? k_opt * w * w : interp_linear(omega, torque, w); }
+  // dQ_gen/dΩ (the table's segment slope; 0 where it is held beyond its ends).
+  double slope_at(double w) const {
+    if (kind == Kind::k_opt) return 2.0 * k_opt * w;
+    if (omega.size() < 2 || w <= omega.front() || w >= omega.back()) return 0.0;
+    const Segment s = locate(omega, w);
+    return (torque[s.i + 1] - torque[s.i]) / (omega[s.i + 1] - omega[s.i]);
+  }
 };
 
 struct RotorDof {

@@ -116,7 +116,7 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   Inputs in = inputs_at(c, 0.0);
   State s = initial_state(p, in, ws);
   const auto record = [&](long n, const Outputs& o) {
-    for (std::size_t ch = 0; ch < channel_count; ++ch) stats[ch].add(s.time, o.value[ch] * channel_info(ch).scale);
+    for (std::size_t ch = 0; ch < channel_count; ++ch) stats[ch].add(s.time, o.value[ch] / channel_info(ch).unit);
     for (std::size_t k = 0; k < trackers.size(); k += 3) {
       trackers[k].add(s.time, o[Channel::power]);
       trackers[k + 1].add(s.time, o[Channel::thrust]);
@@ -128,8 +128,9 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   record(0, out);
   for (long n = 1; n <= steps; ++n) {
     const Inputs next = inputs_at(c, step_time(n, dt));
-    advance(p, out, next, s, ws);
-    out = outputs(p, next, s, ws);
+    advance(p, in, out, next, s, ws);
+    in = next;
+    out = outputs(p, in, s, ws);
     record(n, out);
     if (hooks.progress && (n % 500 == 0 || n == steps)) hooks.progress(n, steps);
   }

@@ -292,14 +292,18 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
   return s;
 }
 
-void advance(const Parameters& p, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
+void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
   const SimulationCase& c = *p.sim;
   const double dt = next.time - s.time;
-  // Rotor speed (model.md §7 item 8), explicit in the torque of t_n; azimuth by the trapezoid.
   double omega = next.omega;
   if (c.rotor_dof) {
+    // Rotor speed (model.md §7 item 8) by linearly implicit Euler: the net torque's slope in Ω (the
+    // aerodynamic part at the frozen wake, by a forward difference) is taken implicitly where it damps,
+    // so a light rotor on a stiff generator law stays stable at any Δt; where it drives, explicitly.
     const RotorDof& dof = *c.rotor_dof;
-    omega = s.omega + dt * (now_out[Channel::torque] - dof.generator.torque_at(s.omega)) / dof.inertia;
+    const double q = now_out[Channel::torque], d = 1e-6 * std::max(std::fabs(s.omega), 1e-3);
+    const double slope = (shaft_torque(p, now, s, s.omega + d, ws) - q) / d - dof.generator.slope_at(s.omega);
+    omega = s.omega + dt * (q - dof.generator.torque_at(s.omega)) / (dof.inertia - dt * std::min(slope, 0.0));
   }
   s.psi = std::remainder(s.psi + 0.5 * (s.omega + omega) * dt, 2.0 * pi);
   s.omega = omega;
@@ -376,22 +380,39 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
 
 }  // namespace
 
-Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) {
+namespace {
+
+// Every blade's slots in ws at these inputs and rotor speed, blades in parallel (each writes its own).
+void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
   const SimulationCase& c = *p.sim;
-  const Rotor& rotor = c.rotor;
-  const Fluid& fluid = c.env.fluid;
-  const StepFrame k = step_frame(in, s.omega);
+  const StepFrame k = step_frame(in, omega);
   // Wake skew (model.md §7 item 6): χ = (1 + 0.6 ā) γ, γ between the hub's V0' and the rotor axis.
   double hub[3];
   hub_flow(k, c, hub);
   const double hub_speed = std::sqrt(dot(hub, hub));
   const double gamma = hub_speed > 0.0 ? std::acos(std::clamp(hub[0] / hub_speed, -1.0, 1.0)) : 0.0;
   const double chi = std::min((1.0 + 0.6 * s.mean_axial_induction) * gamma, 0.5 * pi);
-  const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / rotor.tip_radius;
+  const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / c.rotor.tip_radius;
   const double psi_w = std::atan2(-hub[1], hub[2]);  // the downwind-most side
-  // Blades in parallel (each writes its own slots), summed in blade order.
 #pragma omp parallel for schedule(static)
-  for (int b = 0; b < rotor.blades; ++b) blade_outputs(p, k, in, s, b, skew, psi_w, ws);
+  for (int b = 0; b < c.rotor.blades; ++b) blade_outputs(p, k, in, s, b, skew, psi_w, ws);
+}
+
+}  // namespace
+
+double shaft_torque(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
+  blades_at(p, in, s, omega, ws);
+  double q = 0.0;
+  for (const auto& bl : ws.blade_loads) q += bl.torque;
+  return q;
+}
+
+Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) {
+  const SimulationCase& c = *p.sim;
+  const Rotor& rotor = c.rotor;
+  const Fluid& fluid = c.env.fluid;
+  blades_at(p, in, s, s.omega, ws);
+  const BodyKinematics& k = in.body;
   BladeLoads total;
   double margin = std::numeric_limits<double>::infinity();
   for (std::size_t b = 0; b < ws.blade_loads.size(); ++b) {
@@ -426,9 +447,10 @@ Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace
   o[Channel::blade1_root_edge] = total.root_edge;
   // Gyroscopic reaction M = −ω × (I Ω e_x) (model.md §7 item 7); unknown without the rotor's inertia.
   const double inertia = c.rotor_dof ? c.rotor_dof->inertia : c.rotor_inertia.value_or(std::nan(""));
-  const bool still = k.w[0] == 0.0 && k.w[1] == 0.0 && k.w[2] == 0.0;
-  o[Channel::gyro_tilt] = still ? 0.0 : -inertia * s.omega * k.w[2];
-  o[Channel::gyro_yaw] = still ? 0.0 : inertia * s.omega * k.w[1];
+  const double* w = k.angular_velocity;
+  const bool still = w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0;
+  o[Channel::gyro_tilt] = still ? 0.0 : -inertia * s.omega * w[2];
+  o[Channel::gyro_yaw] = still ? 0.0 : inertia * s.omega * w[1];
   o[Channel::min_cavitation_margin] = std::isinf(margin) ? std::nan("") : margin;
   return o;
 }

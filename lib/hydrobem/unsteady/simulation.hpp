@@ -69,9 +69,13 @@ Workspace make_workspace(const Parameters& p);
 // the latter without the dynamic wake).
 State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws);
 
-// t_n → t_{n+1}: Ω (scheduled, or I dΩ/dt = Q − Q_gen with Q from `now_out`), azimuth, then the mesh:
-// W_qs from each node's W (or the node's steady solution without the dynamic wake) and Øye's filter.
-void advance(const Parameters& p, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
+// t_n → t_{n+1}: Ω (scheduled, or I dΩ/dt = Q − Q_gen with Q from `now_out`, the outputs at `now`),
+// azimuth, then the mesh: W_qs from each node's W (or the node's steady solution without the dynamic
+// wake) and Øye's filter.
+void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
+
+// The shaft torque at the state's wake and azimuth but rotor speed omega (the free rotor's slope).
+double shaft_torque(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws);
 
 // Rotor loads and every channel at the state's time (model.md §7 items 3, 6, 7).
 Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws);

@@ -72,7 +72,7 @@ struct EventSummary {
 
 struct SimulationSummary {
   double window_t0 = 0.0, window_t1 = 0.0;
-  std::array<ChannelStats, channel_count> channels;  // in each column's unit (ChannelInfo::scale)
+  std::array<ChannelStats, channel_count> channels;  // in each column's unit (ChannelInfo::unit)
   std::vector<EventSummary> events;
   bool has_start_up = false;
   EventSummary start_up;  // from a zero wake only
