@@ -109,22 +109,34 @@ std::vector<ElementState> solve_elements_at(const Rotor& rotor, const Environmen
   return std::move(at.states);
 }
 
-double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
-                             const std::vector<ElementState>& el, double psi, double safety_factor) {
-  if (!env.site.hub_depth) return std::nan("");
+std::vector<double> cavitation_margins(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                       const std::vector<ElementState>& el, double psi, double safety_factor) {
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> m(el.size(), std::nan(""));
+  if (!env.site.hub_depth) return m;
   const FlowAxes axes = flow_axes(op.yaw, op.tilt);
   const double unit_height = element_frame(1.0, psi, rotor.precone, axes).height;
-  double m = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < el.size(); ++i) {
     const auto& e = rotor.elements[i];
-    if (!e.polar.has_cp_min()) return std::nan("");
-    if (!(el[i].inflow_speed > 0.0)) continue;  // no flow over the element: nothing can cavitate
+    if (!e.polar.has_cp_min()) continue;  // unavailable for this rotor, flow or not
+    if (!(el[i].inflow_speed > 0.0)) m[i] = inf;  // no flow over the element: nothing can cavitate
     // F = 0 at the tip (or hub) node: no load, and its α (induction-free) says nothing of cp_min there.
-    if (el[i].status == ElementStatus::unloaded) continue;
-    const double depth = *env.site.hub_depth - e.r * unit_height;
-    const double cp_min = e.polar.cp_min_at(el[i].alpha, el[i].re, el[i].alpha_segment);
-    if (std::isnan(cp_min)) return std::nan("");  // α beyond the data that carried cp_min
-    m = std::min(m, cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor));
+    else if (el[i].status == ElementStatus::unloaded) m[i] = inf;
+    else {
+      const double depth = *env.site.hub_depth - e.r * unit_height;
+      const double cp_min = e.polar.cp_min_at(el[i].alpha, el[i].re, el[i].alpha_segment);  // NaN beyond its data
+      m[i] = cavitation_margin(cavitation_number(env.fluid, depth, el[i].inflow_speed), cp_min, safety_factor);
+    }
+  }
+  return m;
+}
+
+double min_cavitation_margin(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                             const std::vector<ElementState>& el, double psi, double safety_factor) {
+  double m = std::numeric_limits<double>::infinity();
+  for (const double v : cavitation_margins(rotor, env, op, el, psi, safety_factor)) {
+    if (std::isnan(v)) return v;
+    m = std::min(m, v);
   }
   return std::isinf(m) ? std::nan("") : m;
 }

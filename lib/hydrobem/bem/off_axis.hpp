@@ -47,6 +47,12 @@ struct BladeLoads {
 // `unit`: element_frame(1, ψ, precone, axes) (its unit vectors only).
 BladeLoads blade_loads(const Rotor& rotor, const ElementFrame& unit, const std::vector<ElementState>& elements);
 
+// Cavitation margin σ + SF·cp_min of each element of blade position ψ at its depth there (model.md §5):
+// +∞ where nothing can cavitate (no flow over the element, or F = 0 at the tip or hub), NaN where the margin
+// is unavailable (no hub depth, or no cp_min at that α).
+std::vector<double> cavitation_margins(const Rotor& rotor, const Environment& env, const OperatingPoint& op,
+                                       const std::vector<ElementState>& elements, double psi, double safety_factor);
+
 // Smallest cavitation margin σ + SF·cp_min over the elements of blade position ψ, at each element's
 // depth there (model.md §5); NaN when the site has no hub depth, a polar has no cp_min at that α, or no
 // element sees any flow.
