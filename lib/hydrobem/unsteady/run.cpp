@@ -128,9 +128,8 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   record(0, out);
   for (long n = 1; n <= steps; ++n) {
     const Inputs next = inputs_at(c, step_time(n, dt));
-    advance(p, in, out, next, s, ws);
+    out = step(p, in, out, next, s, ws);
     in = next;
-    out = outputs(p, in, s, ws);
     record(n, out);
     if (hooks.progress && (n % 500 == 0 || n == steps)) hooks.progress(n, steps);
   }

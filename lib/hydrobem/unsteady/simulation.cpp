@@ -233,43 +233,57 @@ namespace {
 // One pass over the mesh's columns (in parallel; each node's update depends on that node alone, so the
 // result is the same for any thread count): the inflow at `in` where it changed, then per column
 // `update = column()` and `update(i, m, v0, speed)` per node from the root out (false: a solve did not
-// converge), then the column's share of ā. Returns ā; counts the unconverged solves in the state.
-template <class Column>
-double sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column) {
+// converge), then the column's share of ā. Sets ā in the state and counts its unconverged solves; then
+// every thread of the same team runs `then()` (which may share out more work: one team per step).
+template <class Column, class Then>
+void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then) {
   const StepFrame k = step_frame(in, omega);
   const bool reuse = flows_current(ws, in, omega);
   const long nj = static_cast<long>(p.azimuths);
-#pragma omp parallel for schedule(static)
-  for (long jl = 0; jl < nj; ++jl) {
-    const std::size_t j = static_cast<std::size_t>(jl);
-    const ElementFrame f = unit_frame(p, p.cos_psi[j], p.sin_psi[j]);
-    auto update = column();
-    long bad = 0;
-    for (std::size_t i = 0; i < p.radii; ++i) {
-      const std::size_t m = j * p.radii + i;
-      if (!reuse) set_flow(p, k, f, i, m, ws);
-      if (!update(i, m, LocalInflow{ws.vx0[m], ws.vy0[m]}, ws.speed[m])) ++bad;
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (long jl = 0; jl < nj; ++jl) {
+      const std::size_t j = static_cast<std::size_t>(jl);
+      const ElementFrame f = unit_frame(p, p.cos_psi[j], p.sin_psi[j]);
+      auto update = column();
+      long bad = 0;
+      for (std::size_t i = 0; i < p.radii; ++i) {
+        const std::size_t m = j * p.radii + i;
+        if (!reuse) set_flow(p, k, f, i, m, ws);
+        if (!update(i, m, LocalInflow{ws.vx0[m], ws.vy0[m]}, ws.speed[m])) ++bad;
+      }
+      ws.column_unconverged[j] = bad;
+      ws.column_sum[j] = column_induction(p, s, ws, j);
     }
-    ws.column_unconverged[j] = bad;
-    ws.column_sum[j] = column_induction(p, s, ws, j);
+#pragma omp single
+    {
+      mark_flows(ws, in, omega);
+      for (long b : ws.column_unconverged) s.unconverged_solves += b;  // fixed order
+      s.mean_axial_induction = column_mean(p, ws);
+    }
+    then();
   }
-  mark_flows(ws, in, omega);
-  for (long b : ws.column_unconverged) s.unconverged_solves += b;  // fixed order
-  return column_mean(p, ws);
+}
+
+template <class Column>
+void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column) {
+  sweep_mesh(p, in, omega, s, ws, column, [] {});
 }
 
 // Every node's steady §3 solution at `in` (model.md §7 item 9). Nodes are solved from the root outward
 // along each column, each starting from its inner neighbour's induction.
-double solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws) {
+template <class Then>
+void solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Then&& then) {
   const SimulationCase& c = *p.sim;
-  return sweep_mesh(p, in, omega, s, ws, [&] {
+  sweep_mesh(p, in, omega, s, ws, [&] {
     return [&, guess = StartingGuesses(nullptr, p.radii)](std::size_t i, std::size_t m, LocalInflow v, double) mutable {
       const bool ok = steady_node(c, section(c.rotor, i, in.pitch), v, guess, i, s.wn[m], s.wt[m]);
       s.wn_int[m] = s.wn_qs[m] = s.wn[m];
       s.wt_int[m] = s.wt_qs[m] = s.wt[m];
       return ok;
     };
-  });
+  }, then);
 }
 
 }  // namespace
@@ -284,15 +298,36 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
   s.hint.assign(n, 0);
   // Without the dynamic wake every step is quasi-steady, the first included (model.md §7 item 9).
   if (c.initial_wake == InitialWake::steady || !c.dynamic_wake)
-    s.mean_axial_induction = solve_mesh(p, at0, s.omega, s, ws);
+    solve_mesh(p, at0, s.omega, s, ws, [] {});
   else  // a zero wake: only the inflow, for ā (= 0)
-    s.mean_axial_induction =
-        sweep_mesh(p, at0, s.omega, s, ws, [] { return [](std::size_t, std::size_t, LocalInflow, double) { return true; }; });
+    sweep_mesh(p, at0, s.omega, s, ws, [] { return [](std::size_t, std::size_t, LocalInflow, double) { return true; }; });
   s.tau1 = tau1_at(c, step_frame(at0, s.omega), s.mean_axial_induction);
   return s;
 }
 
+namespace {
+template <class Then>
+void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s,
+                  Workspace& ws, Then&& then);
+void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws);
+Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Workspace& ws);
+}  // namespace
+
 void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
+  advance_then(p, now, now_out, next, s, ws, [] {});
+}
+
+Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
+  // The blades' loads in the mesh update's own team: one parallel region per step.
+  advance_then(p, now, now_out, next, s, ws, [&] { blade_team(p, next, s, ws); });
+  return collect(p, next, s, ws);
+}
+
+namespace {
+
+template <class Then>
+void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s,
+                  Workspace& ws, Then&& then) {
   const SimulationCase& c = *p.sim;
   const double dt = next.time - s.time;
   double omega = next.omega;
@@ -309,8 +344,8 @@ void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, con
   s.omega = omega;
   s.time = next.time;
   if (!c.dynamic_wake) {  // quasi-steady: each node's steady solution (model.md §7 item 9)
-    s.mean_axial_induction = solve_mesh(p, next, omega, s, ws);
     s.tau1 = tau1_at(c, step_frame(next, omega), s.mean_axial_induction);
+    solve_mesh(p, next, omega, s, ws, then);
     return;
   }
   // τ1 from ā of W_n (model.md §7 item 5) and the hub's relative speed at t_{n+1}.
@@ -327,8 +362,10 @@ void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, con
     s.wt_qs[m] = qt;
     return true;
   };
-  s.mean_axial_induction = sweep_mesh(p, next, omega, s, ws, [&] { return filter; });
+  sweep_mesh(p, next, omega, s, ws, [&] { return filter; }, then);
 }
+
+}  // namespace
 
 namespace {
 
@@ -382,8 +419,9 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
 
 namespace {
 
-// Every blade's slots in ws at these inputs and rotor speed, blades in parallel (each writes its own).
-void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
+// Every blade's slots in ws at these inputs and rotor speed, the blades shared out over the calling team
+// (an orphaned loop: serial outside a parallel region). Each thread works out the skew itself.
+void blade_loop(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
   const SimulationCase& c = *p.sim;
   const StepFrame k = step_frame(in, omega);
   // Wake skew (model.md §7 item 6): χ = (1 + 0.6 ā) γ, γ between the hub's V0' and the rotor axis.
@@ -394,9 +432,16 @@ void blades_at(const Parameters& p, const Inputs& in, const State& s, double ome
   const double chi = std::min((1.0 + 0.6 * s.mean_axial_induction) * gamma, 0.5 * pi);
   const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / c.rotor.tip_radius;
   const double psi_w = std::atan2(-hub[1], hub[2]);  // the downwind-most side
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static)
   for (int b = 0; b < c.rotor.blades; ++b) blade_outputs(p, k, in, s, b, skew, psi_w, ws);
 }
+
+void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
+#pragma omp parallel
+  blade_loop(p, in, s, omega, ws);
+}
+
+void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) { blade_loop(p, in, s, s.omega, ws); }
 
 }  // namespace
 
@@ -408,10 +453,17 @@ double shaft_torque(const Parameters& p, const Inputs& in, const State& s, doubl
 }
 
 Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) {
+  blades_at(p, in, s, s.omega, ws);
+  return collect(p, in, s, ws);
+}
+
+namespace {
+
+// The channels from the blades' slots (summed in blade order) and the state.
+Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Workspace& ws) {
   const SimulationCase& c = *p.sim;
   const Rotor& rotor = c.rotor;
   const Fluid& fluid = c.env.fluid;
-  blades_at(p, in, s, s.omega, ws);
   const BodyKinematics& k = in.body;
   BladeLoads total;
   double margin = std::numeric_limits<double>::infinity();
@@ -454,5 +506,7 @@ Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace
   o[Channel::min_cavitation_margin] = std::isinf(margin) ? std::nan("") : margin;
   return o;
 }
+
+}  // namespace
 
 }  // namespace hydrobem

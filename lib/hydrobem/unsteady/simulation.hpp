@@ -74,6 +74,9 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws);
 // wake) and Øye's filter.
 void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
 
+// advance() then outputs() at `next`, in one parallel team (the per-step synchronisation halved).
+Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
+
 // The shaft torque at the state's wake and azimuth but rotor speed omega (the free rotor's slope).
 double shaft_torque(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws);
 
