@@ -1,0 +1,180 @@
+// The optimiser against problems with known optima (style.md: NLopt's own way), issue 8 acceptance 1–4.
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <cmath>
+#include <vector>
+
+#include "hydrobem/bem/off_axis.hpp"
+#include "hydrobem/bem/solve.hpp"
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/optimize/optimize.hpp"
+#include "../support/glauert.hpp"
+#include "../support/rotors.hpp"
+
+using namespace hydrobem;
+
+namespace {
+
+// A 3-blade rotor of radius 1 m, hub at 1 %, linear lift without drag, `n` cosine-spaced stations with a
+// plain starting chord and twist (far from the optimum).
+Blade linear_lift_blade(int n) {
+  Blade b;
+  b.blades = 3;
+  b.tip_radius = 1.0;
+  b.hub_radius = 0.01;
+  b.airfoils = {test::linear_lift_polar(0.0)};
+  for (int k = 0; k < n; ++k) {
+    const double t = 0.5 * (1.0 - std::cos(pi * (k + 0.5) / n));
+    const double r = b.hub_radius + t * (b.tip_radius - b.hub_radius);
+    b.stations.push_back({r, 0.08, (12.0 - 10.0 * r) * deg, 0});
+  }
+  b.elements = Elements::stations();
+  return b;
+}
+
+std::vector<double> spaced(double lo, double hi, int n) {
+  std::vector<double> v;
+  for (int k = 0; k < n; ++k) v.push_back(lo + (hi - lo) * k / (n - 1));
+  return v;
+}
+
+Study glauert_study() {
+  Study s;
+  s.name = "glauert";
+  s.blade = linear_lift_blade(60);
+  s.model.tip_loss = s.model.hub_loss = false;
+  s.model.high_induction = HighInduction::none;
+  s.operating = {1.0, 6.0, std::nullopt, 0.0};
+  const auto cps = spaced(0.02, 1.0, 10);
+  s.variables.chord = ControlPoints{cps, 0.001, 0.5};
+  s.variables.twist = ControlPoints{cps, -20.0 * deg, 60.0 * deg};
+  s.algorithm.name = "LD_SLSQP";
+  s.algorithm.xtol_rel = 1e-8;
+  s.algorithm.max_evaluations = 400;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("max-cp reaches Glauert's ideal rotor at TSR 6", "[optimize][glauert]") {
+  const Study s = glauert_study();
+  const OptimizeResult r = optimize(s);
+  const double ideal = test::glauert_cp(6.0, 0.01);
+  INFO("start Cp " << r.start.cp << ", best Cp " << r.best.cp << ", Glauert " << ideal << ", " << r.evaluations
+                   << " evaluations, " << r.stop_reason);
+  CHECK(r.best.cp > r.start.cp);
+  CHECK(std::fabs(r.best.cp - ideal) / ideal < 0.01);
+  CHECK(r.best.cp < ideal * 1.001);  // momentum theory's bound, up to discretisation
+}
+
+TEST_CASE("fit recovers a perturbed blade's Cp and Ct curves", "[optimize][fit]") {
+  const io::BladeFile rm1 = test::shipped("rm1");
+  const Rotor truth = make_rotor(rm1.blade);
+  Study s;
+  s.name = "fit";
+  s.env.fluid = rm1.fluid;
+  s.model.high_induction = HighInduction::buhl;
+  s.operating = {2.0, 7.0, std::nullopt, 0.0};
+  FitTarget& f = s.objective.fit;
+  for (double tsr = 2.0; tsr <= 10.0; tsr += 0.5) {
+    const RotorPerformance p = solve(truth, rm1.fluid, {2.0, tsr * 2.0 / truth.disc_radius(), 0.0}, s.model);
+    f.tsr.push_back(tsr), f.cp.push_back(p.cp), f.ct.push_back(p.ct);
+  }
+  f.weight_cp = 1.0, f.weight_ct = 0.5;
+  s.objective.kind = Objective::Kind::fit;
+  // The start: RM1 with chord scaled by 1.3 and twist shifted by 3°.
+  s.blade = rm1.blade;
+  for (auto& st : s.blade.stations) st.chord *= 1.3, st.twist += 3.0 * deg;
+  const auto cps = std::vector<double>{0.1, 0.3, 0.5, 0.7, 0.9, 1.0};
+  s.variables.chord = ControlPoints{cps, 0.1, 2.0};
+  s.variables.twist = ControlPoints{cps, -10.0 * deg, 40.0 * deg};
+  s.algorithm.name = "LD_SLSQP";
+  s.algorithm.max_evaluations = 300;
+  const OptimizeResult r = optimize(s);
+  const Rotor fitted = make_rotor(r.best_blade);
+  double se_cp = 0.0, se_ct = 0.0;
+  for (std::size_t k = 0; k < f.tsr.size(); ++k) {
+    const RotorPerformance p = solve(fitted, rm1.fluid, {2.0, f.tsr[k] * 2.0 / fitted.disc_radius(), 0.0}, s.model);
+    se_cp += (p.cp - f.cp[k]) * (p.cp - f.cp[k]);
+    se_ct += (p.ct - f.ct[k]) * (p.ct - f.ct[k]);
+  }
+  const double rms_cp = std::sqrt(se_cp / f.tsr.size()), rms_ct = std::sqrt(se_ct / f.tsr.size());
+  INFO("RMS Cp " << rms_cp << ", Ct " << rms_ct << " after " << r.evaluations << " evaluations (" << r.stop_reason << ")");
+  CHECK(rms_cp < 0.002);
+  CHECK(rms_ct < 0.005);
+}
+
+TEST_CASE("an RM1 max-cp study under thrust and cavitation limits improves Cp and keeps every limit", "[optimize][rm1]") {
+  const io::BladeFile rm1 = test::shipped("rm1");
+  Study s;
+  s.name = "rm1";
+  s.blade = rm1.blade;
+  s.env.fluid = rm1.fluid;
+  s.env.site = rm1.site;
+  s.model.high_induction = HighInduction::buhl;
+  s.operating = {2.0, 7.0, std::nullopt, 0.0};
+  const auto cps = std::vector<double>{0.1, 0.3, 0.5, 0.7, 0.9, 1.0};
+  s.variables.chord = ControlPoints{cps, 0.1, 2.0};
+  s.variables.twist = ControlPoints{cps, -10.0 * deg, 40.0 * deg};
+  s.variables.pitch = Interval{-10.0 * deg, 20.0 * deg};
+  s.variables.tsr = Interval{3.0, 12.0};
+  s.constraints.ct_max = 0.85;
+  s.constraints.cavitation = CavitationLimit{1.0, {3.0}};
+  s.constraints.chord_nonincreasing_outboard_of_max = true;
+  s.constraints.twist_nonincreasing = true;
+  s.constraints.min_tip_chord = 0.1;
+  s.constraints.max_root_chord = 1.5;
+  s.algorithm.name = "LD_SLSQP";
+  const OptimizeResult r = optimize(s);
+  const Rotor best = make_rotor(r.best_blade);
+  // RM1 itself cavitates at 3 m/s at its TSR 7 (margin −0.33): the comparison is its best cavitation-free
+  // operating point at pitch 0, TSR scanned in steps of 0.05.
+  const Rotor rm1_rotor = make_rotor(rm1.blade);
+  RotorPerformance start;
+  for (double tsr = 3.0; tsr <= 12.0; tsr += 0.05) {
+    const OperatingPoint at3{3.0, tsr * 3.0 / 10.0, 0.0};
+    const double m = min_cavitation_margin(rm1_rotor, s.env, at3, solve_elements(rm1_rotor, s.env.fluid, at3, s.model), 0.0, 1.0);
+    const RotorPerformance q = solve(rm1_rotor, rm1.fluid, {2.0, tsr * 2.0 / 10.0, 0.0}, s.model);
+    if (m >= 0.0 && q.ct <= 0.85 && q.cp > start.cp) start = q;
+  }
+  const double omega = r.best.tsr * 2.0 / best.disc_radius();
+  const RotorPerformance p = solve(best, s.env, {2.0, omega, r.best.pitch}, s.model);
+  const OperatingPoint fast{3.0, r.best.tsr * 3.0 / best.disc_radius(), r.best.pitch};
+  const double margin = min_cavitation_margin(best, s.env, fast, solve_elements(best, s.env.fluid, fast, s.model), 0.0, 1.0);
+  INFO("RM1 Cp " << start.cp << " (cavitation-free at TSR " << start.tsr << ") -> " << p.cp << " at TSR " << r.best.tsr << ", pitch " << r.best.pitch / deg << " deg; Ct "
+                 << p.ct << ", cavitation margin at 3 m/s " << margin << "; " << r.evaluations << " evaluations, "
+                 << r.stop_reason << "; start margin " << r.start.min_cavitation_margin << " violation "
+                 << r.start.max_violation() << "; active " << r.active_constraints.size());
+  CHECK(r.feasible);
+  CHECK(p.cp > start.cp);
+  CHECK(p.cp == Approx(r.best.cp).epsilon(1e-9));  // the written blade is the one evaluated
+  CHECK(p.ct <= 0.85 + 1e-6);
+  CHECK(margin >= -1e-6);
+  for (std::size_t k = 1; k < r.best_blade.stations.size(); ++k)
+    CHECK(r.best_blade.stations[k].twist <= r.best_blade.stations[k - 1].twist + 1e-9);
+}
+
+TEST_CASE("the same study gives the same result on 1 and 2 threads", "[optimize][threads]") {
+  Study s = glauert_study();
+  s.algorithm.max_evaluations = 40;
+  std::vector<std::vector<double>> history[2];
+  OptimizeResult result[2];
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    OptimizeHooks h;
+    h.history = [&](const HistoryRow& row) {
+      std::vector<double> v{row.objective, row.max_violation};
+      v.insert(v.end(), row.variables.begin(), row.variables.end());
+      history[t].push_back(v);
+    };
+    result[t] = optimize(s, h);
+  }
+  omp_set_num_threads(2);
+  CHECK(history[0] == history[1]);
+  REQUIRE(result[0].best_blade.stations.size() == result[1].best_blade.stations.size());
+  for (std::size_t k = 0; k < result[0].best_blade.stations.size(); ++k) {
+    CHECK(result[0].best_blade.stations[k].chord == result[1].best_blade.stations[k].chord);
+    CHECK(result[0].best_blade.stations[k].twist == result[1].best_blade.stations[k].twist);
+  }
+}
