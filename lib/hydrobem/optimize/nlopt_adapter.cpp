@@ -1,5 +1,7 @@
 #include "hydrobem/optimize/nlopt_adapter.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <nlopt.hpp>
 #include <stdexcept>
@@ -48,13 +50,27 @@ class Callbacks {
     if (gradient_) differences();
     point_.valid = true;
     if (p_.record) p_.record(u, point_.f, point_.g);
+    track();
     return point_;
   }
   std::exception_ptr error;
+  bool stalled = false;
+  std::vector<double> best_u;  // the best feasible point so far (empty: none)
+  double best_f = 0.0;
   long solves = 0;
   int evaluations = 0;
 
  private:
+  void track() {
+    double violation = 0.0;
+    for (double g : point_.g) violation = std::max(violation, g);
+    if (violation <= 1e-6 && (best_u.empty() || point_.f < best_f - 1e-10 * std::fabs(best_f))) {
+      best_u = point_.u, best_f = point_.f, since_best_ = 0;
+      return;
+    }
+    if (!best_u.empty() && ++since_best_ >= stall_evaluations) stalled = true;
+  }
+
   // Central differences around u, clipped to the bounds; the 2n evaluations in parallel into their own slots.
   void differences() {
     const std::size_t n = p_.n, m = p_.m;
@@ -90,6 +106,7 @@ class Callbacks {
   const NloptProblem& p_;
   bool gradient_;
   Point point_;
+  int since_best_ = 0;
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -97,6 +114,7 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   try {
     const Point& pt = cb.first->at(x);
     if (grad) std::copy(pt.df.begin(), pt.df.begin() + n, grad);
+    if (cb.first->stalled) cb.second->force_stop();
     return pt.f;
   } catch (...) {
     cb.first->error = std::current_exception();
@@ -164,7 +182,9 @@ NloptResult run_nlopt(const NloptProblem& p, const AlgorithmSettings& a, std::ve
   if (cb.error) std::rethrow_exception(cb.error);
   r.u = u0;
   r.f = f;
-  r.stop_reason = reason(status);
+  r.stop_reason = cb.stalled ? "no improvement in " + std::to_string(stall_evaluations) + " evaluations" : reason(status);
+  // NLopt's answer may be its last point, not the best feasible one.
+  if (!cb.best_u.empty() && (cb.stalled || status == nlopt::FORCED_STOP || cb.best_f < f)) r.u = cb.best_u, r.f = cb.best_f;
   r.evaluations = cb.evaluations;
   r.solves = cb.solves;
   return r;

@@ -32,6 +32,12 @@ bool needs_gradient(const std::string& algorithm);
 // so h = (1e-12)^(1/3) ≈ 1e-4 balances the h² truncation against the noise/h rounding, both near 1e-8.
 constexpr double fd_step = 1e-4;
 
+// A run also stops when the best feasible objective (every g ≤ 1e-6) has not improved by more than 1e-10
+// relative over this many evaluations: with a constraint that is smooth only piecewise (cavitation margins
+// follow cp_min's linear table in α), SLSQP can otherwise wander around a converged design for thousands
+// of evaluations. The best feasible point seen is returned whatever NLopt's last point was.
+constexpr int stall_evaluations = 100;
+
 // Runs from u0. Throws std::invalid_argument naming the algorithm when NLopt refuses the problem (e.g. an
 // algorithm without inequality constraints given some).
 NloptResult run_nlopt(const NloptProblem& p, const AlgorithmSettings& a, std::vector<double> u0);
