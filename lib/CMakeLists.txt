@@ -26,4 +26,5 @@ hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydro
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
                hydrobem/io/profile_spec.cpp hydrobem/io/motion_table.cpp hydrobem/io/simulation_case.cpp
+               hydrobem/io/value_list.cpp hydrobem/io/control_settings.cpp hydrobem/io/coefficient_table.cpp
                DEPS hydrobem::control hydrobem::unsteady nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

@@ -9,53 +9,16 @@
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
 #include "hydrobem/io/text.hpp"
+#include "hydrobem/io/value_list.hpp"
 
 namespace hydrobem::cli {
-
-namespace {
-
-double number(std::string_view t, const std::string& option, const std::string& text) {
-  const auto v = io::parse_number(t);
-  if (!v) bad(option, "'" + std::string(t) + "' is not a finite number (in '" + text + "')");
-  return *v;
-}
-// Digits after the decimal point of a plain decimal ("0.25" → 2, "3" → 0); −1 with an exponent.
-int decimals(std::string_view t) {
-  if (t.find_first_of("eE") != std::string_view::npos) return -1;
-  const auto dot = t.find('.');
-  return dot == std::string_view::npos ? 0 : static_cast<int>(t.size() - dot - 1);
-}
-
-}  // namespace
 
 void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
-  constexpr std::size_t max_values = 10'000'000;
-  if (text.find(':') != std::string::npos) {
-    const auto parts = io::tokens(text, ":");
-    if (parts.size() != 3 || text.front() == ':' || text.back() == ':')
-      bad(option, "a range is start:stop:step (got '" + text + "')");
-    const double a = number(parts[0], option, text), b = number(parts[1], option, text), h = number(parts[2], option, text);
-    if (!(h > 0.0)) bad(option, "the step of '" + text + "' must be > 0");
-    if (b < a) bad(option, "the stop of '" + text + "' must be >= its start");
-    const double n = std::floor((b - a) / h + 1e-9) + 1.0;
-    if (n > max_values) bad(option, "'" + text + "' has more than 10^7 values");
-    // Values are rounded to the decimals the user wrote, so 0:1:0.1 gives 0.3, not 0.30000000000000004.
-    const int d = std::max(decimals(parts[0]), decimals(parts[2]));
-    const double scale = std::pow(10.0, d);
-    std::vector<double> v(static_cast<std::size_t>(n));
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const double x = a + static_cast<double>(i) * h;
-      v[i] = d >= 0 && std::fabs(x) * scale < 1e15 ? std::round(x * scale) / scale : x;
-    }
-    return v;
-  }
-  std::vector<double> v;
-  for (const auto t : io::tokens(text, ",")) v.push_back(number(t, option, text));
-  if (v.empty() || text.back() == ',' || text.front() == ',' || text.find(",,") != std::string::npos)
-    bad(option, "expected start:stop:step, a,b,c or one number (got '" + text + "')");
-  return v;
+  io::ValueList list = io::parse_value_list(text);
+  if (!list.problem.empty()) bad(option, list.problem);
+  return std::move(list.values);
 }
 
 void ModelFlags::add_to(CLI::App& app) {

@@ -1,5 +1,6 @@
 // hydrobem power-curve: the control law's operating point at each current speed, and the annual energy
 // over a resource (model.md §4).
+#include <array>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/inflow/resource.hpp"
+#include "hydrobem/io/control_settings.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/resource_file.hpp"
 #include "hydrobem/io/text.hpp"
@@ -29,14 +31,17 @@ struct PowerCurveArgs {
   OutputFlags output_flags;
 };
 
-// "MIN:MAX" with MIN ≤ MAX.
-std::pair<double, double> range(const std::string& text, const std::string& option) {
+// "MIN:MAX" (the order is checked with the other control settings).
+std::array<double, 2> range(const std::string& text, const std::string& option) {
   const auto parts = io::tokens(text, ":");
   const auto lo = parts.size() == 2 ? io::parse_number(parts[0]) : std::nullopt;
   const auto hi = parts.size() == 2 ? io::parse_number(parts[1]) : std::nullopt;
-  if (!lo || !hi || *hi < *lo) bad(option, "expected MIN:MAX with MIN <= MAX (got '" + text + "')");
+  if (!lo || !hi) bad(option, "expected MIN:MAX with MIN <= MAX (got '" + text + "')");
   return {*lo, *hi};
 }
+
+const io::ControlNames option_names = {"--control", "--rated-power", "--efficiency", "--cut-in", "--cut-out",
+                                       "--rpm-range", "--rpm", "--pitch-range", "--tsr-design"};
 
 Resource parse_resource(const std::string& text) {
   const auto colon = text.find(':');
@@ -66,37 +71,24 @@ int run(const PowerCurveArgs& a) {
   const TableWriter writer(columns(), a.output_flags, a.output);
   const auto speeds = parse_list(a.speeds, "--speeds");
   for (double u : speeds) require_range(u, "--speeds", 0.0, 1e3);
-  require_range(a.rated_power, "--rated-power", 1e-9, 1e12);
-  require_range(a.efficiency, "--efficiency", 1e-3, 1.0);
-  require_range(a.cut_in, "--cut-in", 0.0, 1e3);
-  require_range(a.cut_out, "--cut-out", a.cut_in, 1e3);
-  ControlSettings s;
-  s.law = a.control == "variable-speed-stall" ? ControlLaw::variable_speed_stall
-          : a.control == "fixed-speed"        ? ControlLaw::fixed_speed
-                                              : ControlLaw::variable_speed_pitch;
-  s.rated_power = a.rated_power;
-  s.efficiency = a.efficiency;
-  s.cut_in = a.cut_in;
-  s.cut_out = a.cut_out;
+  io::ControlInput in;
+  in.law = a.control;
+  in.rated_power_W = a.rated_power;
+  in.efficiency = a.efficiency;
+  in.cut_in_mps = a.cut_in;
+  in.cut_out_mps = a.cut_out;
+  if (a.rpm_range) in.rpm_range = range(*a.rpm_range, "--rpm-range");
+  if (a.pitch_range) in.pitch_range_deg = range(*a.pitch_range, "--pitch-range");
+  in.rpm = a.rpm;
+  if (a.tsr_design != "auto") {
+    const auto x = io::parse_number(a.tsr_design);
+    if (!x) bad("--tsr-design", "expected a number in (0, 100) or auto (got '" + a.tsr_design + "')");
+    in.tsr_design = *x;
+  }
+  Problems problems;
+  const ControlSettings s = io::control_settings(in, option_names, problems);
+  problems.throw_if_any("command line");
   const double rpm = 2.0 * pi / 60.0;
-  if (a.rpm_range) {
-    const auto [lo, hi] = range(*a.rpm_range, "--rpm-range");
-    require_range(lo, "--rpm-range", 0.0, 1e5);
-    s.omega_min = lo * rpm;
-    s.omega_max = hi * rpm;
-  }
-  if (s.law == ControlLaw::fixed_speed) {
-    if (!a.rpm) bad("--rpm", "fixed-speed control needs --rpm");
-    require_range(*a.rpm, "--rpm", 1e-6, 1e5);
-    s.omega_fixed = *a.rpm * rpm;
-  } else if (a.rpm) {
-    bad("--rpm", "applies to --control fixed-speed only (use --rpm-range for variable speed)");
-  }
-  const auto [p_lo, p_hi] = range(a.pitch_range.value_or(s.law == ControlLaw::variable_speed_pitch ? "0:45" : "0:0"), "--pitch-range");
-  require_range(p_lo, "--pitch-range", -90.0, 90.0);
-  require_range(p_hi, "--pitch-range", -90.0, 90.0);
-  s.pitch_fine = p_lo * deg;
-  s.pitch_max = p_hi * deg;
   std::optional<Resource> resource;
   if (a.resource) resource = parse_resource(*a.resource);
   BemOptions options = a.model.options();
@@ -105,9 +97,6 @@ int run(const PowerCurveArgs& a) {
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
 
-  if (a.tsr_design == "auto") s.tsr_design = 0.0;
-  else if (const auto x = io::parse_number(a.tsr_design); x && *x > 0.0 && *x < 100.0) s.tsr_design = *x;
-  else bad("--tsr-design", "expected a number in (0, 100) or auto (got '" + a.tsr_design + "')");
   const PowerCurve pc = power_curve(rotor, env, speeds, s, options);
   const auto& points = pc.points;
 

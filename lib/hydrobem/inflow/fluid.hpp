@@ -12,6 +12,9 @@ struct Fluid {
   double gravity = 9.81;                  // m/s2
 };
 
+// Fresh water at 20 °C (IAPWS): the counterpart of the sea-water defaults for rivers and lakes.
+inline Fluid fresh_water() { return {998.2, 1.004e-6, 2339.0, 101325.0, 9.81}; }
+
 struct Site {
   std::optional<double> hub_depth;    // m below the mean free surface
   std::optional<double> water_depth;  // m

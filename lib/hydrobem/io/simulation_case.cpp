@@ -3,8 +3,6 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <initializer_list>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -13,6 +11,7 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/blade_file.hpp"
 #include "hydrobem/io/json_object.hpp"
+#include "hydrobem/io/json_rules.hpp"
 #include "hydrobem/io/motion_table.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
@@ -27,64 +26,9 @@ namespace {
 constexpr double rpm = 2.0 * pi / 60.0;  // rad/s per rev/min
 constexpr double inf = std::numeric_limits<double>::infinity();
 
-// An allowed interval; a violation names the bound it breaks: "must be > 0 (got -1.2)".
-struct Range {
-  double lo = -inf, hi = inf;
-  bool lo_open = false;
-};
-constexpr Range positive{0.0, inf, true};
-constexpr Range non_negative{0.0, inf, false};
 // Body motion and generator limits: far beyond any moored or seabed turbine, short of numbers that overflow.
 constexpr Range translation_m{-1000.0, 1000.0}, rotation_deg{-90.0, 90.0}, motion_period_s{1e-3, 1e6};
 constexpr Range generator_k{0.0, 1e12}, generator_torque_Nm{-1e12, 1e12};
-
-std::optional<std::string> range_problem(double v, const Range& r) {
-  const std::string got = " (got " + message_number(v) + ")";
-  if (r.lo_open ? !(v > r.lo) : !(v >= r.lo)) return (r.lo_open ? "must be > " : "must be >= ") + message_number(r.lo) + got;
-  if (!(v <= r.hi)) return "must be <= " + message_number(r.hi) + got;
-  return std::nullopt;
-}
-
-// A value checked against r at `where`; nullopt (reported) when outside.
-std::optional<double> in_range(std::optional<double> v, const Range& r, const std::string& where, Problems& p) {
-  if (!v) return v;
-  if (const auto why = range_problem(*v, r)) {
-    p.add(where, *why);
-    return std::nullopt;
-  }
-  return v;
-}
-
-std::optional<double> ranged(JsonObject& o, const char* key, bool required, const Range& r) {
-  return in_range(o.number(key, required), r, o.at(key), o.problems());
-}
-
-std::optional<int> ranged_integer(JsonObject& o, const char* key, const Range& r) {
-  const auto v = o.integer(key, false);
-  return v && in_range(*v, r, o.at(key), o.problems()) ? v : std::nullopt;
-}
-
-// One of a fixed set of names; the message lists them all. `note` explains a refusal further.
-template <class T>
-using Names = std::initializer_list<std::pair<const char*, T>>;
-
-template <class T>
-std::optional<T> match(const std::string& s, Names<T> names, const std::string& where, Problems& p, const std::string& note = "") {
-  std::string allowed;
-  for (std::size_t i = 0; const auto& [name, value] : names) {
-    if (s == name) return value;
-    allowed += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + name + "\"";
-    ++i;
-  }
-  p.add(where, "must be " + allowed + " (got \"" + s + "\")" + note);
-  return std::nullopt;
-}
-
-template <class T>
-std::optional<T> choice(JsonObject& o, const char* key, bool required, Names<T> names) {
-  const auto s = o.string(key, required);
-  return s ? match(*s, names, o.at(key), o.problems()) : std::nullopt;
-}
 
 // A table [[x, y], ...]: at least one row, each exactly two finite numbers, x >= 0 and strictly
 // increasing. nullopt when any row is faulty (all reported).
@@ -193,22 +137,6 @@ RotorDof read_rotor_dof(const json& j, Problems& p) {
   }
   o.reject_unknown();
   return d;
-}
-
-// Reads a file the case names: a missing or unopenable one is reported at `where`, its own problems
-// keep its name.
-template <class Read>
-auto referenced(const fs::path& file, const std::string& where, const char* what, Problems& p, Read&& read)
-    -> std::optional<decltype(read(std::string()))> {
-  if (!fs::is_regular_file(file)) p.add(where, std::string("no such ") + what + " '" + file.string() + "'");
-  else if (!std::ifstream(file)) p.add(where, std::string("cannot open the ") + what + " '" + file.string() + "'");
-  else
-    try {
-      return read(file.string());
-    } catch (const InputError& e) {
-      p.append(e);
-    }
-  return std::nullopt;
 }
 
 constexpr Names<Dof> dof_names = {{"surge", Dof::surge}, {"sway", Dof::sway}, {"heave", Dof::heave},

@@ -90,9 +90,6 @@ struct TransientCheck {
 struct Study {
   std::string name;        // the study file, for best.json's source
   Blade blade;             // the starting blade (the design command's result when "start" is a design)
-  // The polar file of each of blade.airfoils, as a path from the working directory: best.json, a normal
-  // blade file, names them (relative to itself).
-  std::vector<std::string> airfoil_files;
   Environment env;         // fluid, site (hub depth for cavitation), uniform current
   BemOptions model;
   Operating operating;
