@@ -103,6 +103,8 @@ Command add_import(CLI::App& root);
 Command add_power_curve(CLI::App& root);
 Command add_polar(CLI::App& root);
 Command add_simulate(CLI::App& root);
+Command add_design(CLI::App& root);
+Command add_export(CLI::App& root);
 // The tools of `hydrobem polar`, each added to the polar group.
 Command add_polar_xfoil(CLI::App& polar);
 Command add_polar_extend(CLI::App& polar);

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "cli_common.hpp"
+#include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/aerodyn_blade.hpp"
 #include "hydrobem/io/output.hpp"
@@ -39,7 +40,7 @@ int run(const ImportArgs& a) {
   Blade& b = bf.blade;
   b.blades = a.blades;
   b.hub_radius = a.hub_radius;
-  b.precone = a.precone * M_PI / 180.0;
+  b.precone = a.precone * deg;  // as the blade-file reader converts, so precones round-trip through export
   b.tip_radius = a.hub_radius + nodes.back().span;
 
   const fs::path out_dir = fs::absolute(fs::path(a.output)).parent_path();

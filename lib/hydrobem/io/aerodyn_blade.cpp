@@ -6,6 +6,7 @@
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/output.hpp"
 #include "hydrobem/io/text.hpp"
 
 namespace hydrobem::io {
@@ -73,6 +74,43 @@ std::vector<AeroDynNode> read_aerodyn_blade(const std::string& path) {
   }
   p.throw_if_any(path);
   return nodes;
+}
+
+std::string aerodyn_blade_text(const std::vector<AeroDynNode>& nodes, const std::string& description) {
+  std::string o = "------- AERODYN v15.00.* BLADE DEFINITION INPUT FILE -------------------------------------\n";
+  o += description + "\n";
+  o += "======  Blade Properties =================================================================\n";
+  o += "  " + std::to_string(nodes.size()) + "   NumBlNds    - Number of blade nodes used in the analysis (-)\n";
+  o += "  BlSpn   BlCrvAC   BlSwpAC   BlCrvAng   BlTwist   BlChord   BlAFID\n";
+  o += "  (m)     (m)       (m)       (deg)      (deg)     (m)       (-)\n";
+  for (const auto& n : nodes) {
+    std::string row = "  ";
+    append_number(row, n.span);
+    row += "  0  0  0  ";
+    append_number(row, degrees_reading_back(n.twist));
+    row += "  ";
+    append_number(row, n.chord);
+    o += row + "  " + std::to_string(n.airfoil_id) + "\n";
+  }
+  return o;
+}
+
+double span_reading_back(double h, double r) {
+  // The spans near r − h are no coarser than the radii near r (0 <= h <= r), so some of them add to r;
+  // of those the shortest is written (1.3667, not 1.3666999999999998).
+  const double guess = r - h;
+  double best = guess;
+  std::size_t best_len = 0;
+  double s = guess;
+  for (int k = 0; k < 8; ++k) s = std::nextafter(s, -HUGE_VAL);
+  for (int k = 0; k <= 16; ++k, s = std::nextafter(s, HUGE_VAL)) {
+    if (!(s >= 0.0) || h + s != r) continue;
+    std::string text;
+    append_number(text, s);
+    if (best_len == 0 || text.size() < best_len || (text.size() == best_len && std::fabs(s - guess) < std::fabs(best - guess)))
+      best = s, best_len = text.size();
+  }
+  return best + 0.0;
 }
 
 }  // namespace hydrobem::io

@@ -10,6 +10,7 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/io/json_object.hpp"
+#include "hydrobem/io/output.hpp"
 
 namespace hydrobem::io {
 
@@ -236,14 +237,14 @@ std::string blade_file_json(const BladeFile& bf) {
   nlohmann::ordered_json rotor = {{"blades", b.blades},
                 {"tip_radius_m", b.tip_radius},
                 {"hub_radius_m", b.hub_radius},
-                {"precone_deg", b.precone / deg},
-                {"tilt_deg", b.tilt / deg}};
+                {"precone_deg", degrees_reading_back(b.precone)},
+                {"tilt_deg", degrees_reading_back(b.tilt)}};
   if (bf.site.hub_depth) rotor["hub_depth_m"] = *bf.site.hub_depth;
   if (bf.site.water_depth) rotor["water_depth_m"] = *bf.site.water_depth;
   j["rotor"] = rotor;
   auto stations = nlohmann::ordered_json::array();
   for (const auto& s : b.stations)
-    stations.push_back({{"r_m", s.r}, {"chord_m", s.chord}, {"twist_deg", s.twist / deg}, {"airfoil", bf.airfoils[s.airfoil].name}});
+    stations.push_back({{"r_m", s.r}, {"chord_m", s.chord}, {"twist_deg", degrees_reading_back(s.twist)}, {"airfoil", bf.airfoils[s.airfoil].name}});
   j["stations"] = stations;
   auto airfoils = nlohmann::ordered_json::object();
   for (const auto& a : bf.airfoils) {

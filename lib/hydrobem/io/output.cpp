@@ -1,9 +1,12 @@
 #include "hydrobem/io/output.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
+
+#include "hydrobem/core/constants.hpp"
 
 namespace hydrobem::io {
 
@@ -67,6 +70,23 @@ void append_number(std::string& out, double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   out.append(buf, r.ptr);
+}
+
+double degrees_reading_back(double rad) {
+  const double guess = rad / deg;
+  if (!std::isfinite(guess)) return guess;
+  double best = guess;
+  std::size_t best_len = 0;
+  double d = guess;
+  for (int k = 0; k < 4; ++k) d = std::nextafter(d, -HUGE_VAL);
+  for (int k = 0; k <= 8; ++k, d = std::nextafter(d, HUGE_VAL)) {
+    if (d * deg != rad) continue;
+    std::string s;
+    append_number(s, d);
+    if (best_len == 0 || s.size() < best_len || (s.size() == best_len && std::fabs(d - guess) < std::fabs(best - guess)))
+      best = d, best_len = s.size();
+  }
+  return best + 0.0;  // no -0
 }
 
 }  // namespace hydrobem::io

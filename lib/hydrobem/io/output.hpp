@@ -29,4 +29,8 @@ class OutputFile {
 // Appends the shortest round-trip representation of v ("0" for −0).
 void append_number(std::string& out, double v);
 
+// The degrees to write for an angle of `rad` radians so that the readers' d·deg gives back `rad` exactly:
+// the shortest such d within a few ulps of rad/deg (12.86, not 12.860000000000001), else rad/deg.
+double degrees_reading_back(double rad);
+
 }  // namespace hydrobem::io

@@ -1,0 +1,52 @@
+#pragma once
+// The classical optimum rotor from momentum theory (model.md §9, issue 8 `hydrobem design`): chord and
+// twist of a blade of B blades at design TSR λ, each section at its design angle of attack.
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "hydrobem/geometry/blade.hpp"
+
+namespace hydrobem {
+
+enum class DesignMethod {
+  betz,     // Betz's optimum without wake rotation: a = 1/3 everywhere
+  schmitz,  // Glauert/Schmitz's optimum with wake rotation: φ = (2/3) atan(1/λ_r)
+};
+
+struct DesignSettings {
+  double tsr = 7.0;
+  int blades = 3;
+  double tip_radius = 1.0, hub_radius = 0.1;  // m
+  // Airfoils along the span: polars placed at r/R (increasing, in [0, 1]). Each station takes the one
+  // placed nearest (inboard on a tie; flat beyond the first and last), because a blade file whose stations
+  // are its elements gives each element its station's polar unblended (make_rotor): designing with a
+  // blend the analysis does not use would put those stations off their design angle.
+  std::vector<double> airfoil_r_over_R;
+  std::vector<Polar> airfoils;
+  DesignMethod method = DesignMethod::schmitz;
+  std::optional<double> alpha_design;  // rad; empty: each station's best cl/cd angle
+  int stations = 20;                   // stations written to the blade, cosine-spaced, hub and tip included
+};
+
+// Every problem of the settings, each naming its field: "tsr", "blades", "tip_radius", "hub_radius",
+// "stations", "alpha_design", "airfoils" or "airfoils/<i>" (the design command maps them to its options).
+std::vector<Problem> validate(const DesignSettings& s);
+
+// The optimum blade: stations with chord and twist (pitch 0), the airfoils as given, "elements":
+// "stations" (a valid DesignSettings: validate() first).
+Blade design_blade(const DesignSettings& s);
+
+// The pieces of design_blade, for tests and the optimiser's start.
+// Station radii r_i = h + (R − h)(1 − cos(π i/(n − 1)))/2, i = 0 … n − 1: finer at both ends.
+std::vector<double> design_radii(const DesignSettings& s);
+// Index of the airfoil a station at r/R takes (nearest position, inboard on a tie).
+std::size_t design_airfoil(const DesignSettings& s, double r_over_R);
+struct DesignSection {
+  double phi = 0.0, chord = 0.0;  // inflow angle (rad) and chord (m) of the optimum annulus
+};
+// The optimum annulus at radius r (m), local speed ratio λ_r = λ r/R and design lift cl, without tip or
+// hub loss (F = 1: the design formulas are the annulus optimum; the analysis adds the losses).
+DesignSection optimum_section(DesignMethod method, int blades, double r, double lambda_r, double cl);
+
+}  // namespace hydrobem
