@@ -234,7 +234,7 @@ namespace {
 // result is the same for any thread count): the inflow at `in` where it changed, then per column
 // `update = column()` and `update(i, m, v0, speed)` per node from the root out (false: a solve did not
 // converge), then the column's share of ā. Sets ā in the state and counts its unconverged solves; then
-// every thread of the same team runs `then()` (which may share out more work: one team per step).
+// every thread of the same team runs `then(ā)` (which may share out more work: one team per step).
 template <class Column, class Then>
 void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then) {
   const StepFrame k = step_frame(in, omega);
@@ -256,19 +256,22 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
       ws.column_unconverged[j] = bad;
       ws.column_sum[j] = column_induction(p, s, ws, j);
     }
-#pragma omp single
+    // Every thread sums ā itself (the same order, the same double), so only one records it and no
+    // thread waits for it: one barrier fewer per step.
+    const double abar = column_mean(p, ws);
+#pragma omp single nowait
     {
       mark_flows(ws, in, omega);
       for (long b : ws.column_unconverged) s.unconverged_solves += b;  // fixed order
-      s.mean_axial_induction = column_mean(p, ws);
+      s.mean_axial_induction = abar;
     }
-    then();
+    then(abar);
   }
 }
 
 template <class Column>
 void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column) {
-  sweep_mesh(p, in, omega, s, ws, column, [] {});
+  sweep_mesh(p, in, omega, s, ws, column, [](double) {});
 }
 
 // Every node's steady §3 solution at `in` (model.md §7 item 9). Nodes are solved from the root outward
@@ -298,7 +301,7 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
   s.hint.assign(n, 0);
   // Without the dynamic wake every step is quasi-steady, the first included (model.md §7 item 9).
   if (c.initial_wake == InitialWake::steady || !c.dynamic_wake)
-    solve_mesh(p, at0, s.omega, s, ws, [] {});
+    solve_mesh(p, at0, s.omega, s, ws, [](double) {});
   else  // a zero wake: only the inflow, for ā (= 0)
     sweep_mesh(p, at0, s.omega, s, ws, [] { return [](std::size_t, std::size_t, LocalInflow, double) { return true; }; });
   s.tau1 = tau1_at(c, step_frame(at0, s.omega), s.mean_axial_induction);
@@ -309,17 +312,17 @@ namespace {
 template <class Then>
 void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s,
                   Workspace& ws, Then&& then);
-void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws);
+void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws, double abar);
 Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Workspace& ws);
 }  // namespace
 
 void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
-  advance_then(p, now, now_out, next, s, ws, [] {});
+  advance_then(p, now, now_out, next, s, ws, [](double) {});
 }
 
 Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
   // The blades' loads in the mesh update's own team: one parallel region per step.
-  advance_then(p, now, now_out, next, s, ws, [&] { blade_team(p, next, s, ws); });
+  advance_then(p, now, now_out, next, s, ws, [&](double abar) { blade_team(p, next, s, ws, abar); });
   return collect(p, next, s, ws);
 }
 
@@ -421,7 +424,7 @@ namespace {
 
 // Every blade's slots in ws at these inputs and rotor speed, the blades shared out over the calling team
 // (an orphaned loop: serial outside a parallel region). Each thread works out the skew itself.
-void blade_loop(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
+void blade_loop(const Parameters& p, const Inputs& in, const State& s, double omega, double abar, Workspace& ws) {
   const SimulationCase& c = *p.sim;
   const StepFrame k = step_frame(in, omega);
   // Wake skew (model.md §7 item 6): χ = (1 + 0.6 ā) γ, γ between the hub's V0' and the rotor axis.
@@ -429,7 +432,7 @@ void blade_loop(const Parameters& p, const Inputs& in, const State& s, double om
   hub_flow(k, c, hub);
   const double hub_speed = std::sqrt(dot(hub, hub));
   const double gamma = hub_speed > 0.0 ? std::acos(std::clamp(hub[0] / hub_speed, -1.0, 1.0)) : 0.0;
-  const double chi = std::min((1.0 + 0.6 * s.mean_axial_induction) * gamma, 0.5 * pi);
+  const double chi = std::min((1.0 + 0.6 * abar) * gamma, 0.5 * pi);
   const double skew = skew_factor(c.options.skew) * std::tan(0.5 * chi) / c.rotor.tip_radius;
   const double psi_w = std::atan2(-hub[1], hub[2]);  // the downwind-most side
 #pragma omp for schedule(static)
@@ -438,10 +441,12 @@ void blade_loop(const Parameters& p, const Inputs& in, const State& s, double om
 
 void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
 #pragma omp parallel
-  blade_loop(p, in, s, omega, ws);
+  blade_loop(p, in, s, omega, s.mean_axial_induction, ws);
 }
 
-void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws) { blade_loop(p, in, s, s.omega, ws); }
+void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws, double abar) {
+  blade_loop(p, in, s, s.omega, abar, ws);
+}
 
 }  // namespace
 
