@@ -20,7 +20,9 @@ hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydro
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
 hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unsteady/channels.cpp
                hydrobem/unsteady/simulation.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
-hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp DEPS hydrobem::control hydrobem::unsteady NLopt::nlopt)
+hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/algorithms.cpp
+               hydrobem/optimize/parametrization.cpp hydrobem/optimize/evaluate.cpp hydrobem/optimize/nlopt_adapter.cpp
+               hydrobem/optimize/optimize.cpp hydrobem/optimize/transients.cpp DEPS hydrobem::control hydrobem::unsteady NLopt::nlopt)
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
@@ -28,4 +30,5 @@ hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydro
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
                hydrobem/io/profile_spec.cpp hydrobem/io/motion_table.cpp hydrobem/io/simulation_case.cpp
                hydrobem/io/value_list.cpp hydrobem/io/control_settings.cpp hydrobem/io/coefficient_table.cpp
+               hydrobem/io/study_file.cpp
                DEPS hydrobem::optimize nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

@@ -8,7 +8,9 @@ target_compile_definitions(hydrobem_test_main PUBLIC
 function(hydrobem_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hydrobem_test_main hydrobem::io)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  # Passive OpenMP waits: under ctest -j2 on 2 cores, spinning barriers of one test's threads starve the
+  # other test (the unsteady model synchronises every step).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
 hydrobem_test(unit_tests
@@ -30,8 +32,11 @@ hydrobem_test(unit_tests
   unit/test_blade_elements.cpp
   unit/test_discretisation.cpp
   unit/test_design.cpp
-  unit/test_simulation_case.cpp)
+  unit/test_simulation_case.cpp
+  unit/test_study_file.cpp)
 hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp)
+hydrobem_test(optimize_tests optimize/test_optimize.cpp)
+target_link_libraries(optimize_tests PRIVATE OpenMP::OpenMP_CXX)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp
   regression/test_transients.cpp)
 hydrobem_test(cli_tests cli/test_elements.cpp cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp

@@ -105,6 +105,7 @@ Command add_polar(CLI::App& root);
 Command add_simulate(CLI::App& root);
 Command add_design(CLI::App& root);
 Command add_export(CLI::App& root);
+Command add_optimize(CLI::App& root);
 // The tools of `hydrobem polar`, each added to the polar group.
 Command add_polar_xfoil(CLI::App& polar);
 Command add_polar_extend(CLI::App& polar);
