@@ -96,7 +96,8 @@ OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
   const auto names = constraint_names(s, par, start_rotor);
   std::size_t worst = 0;
   for (std::size_t j = 0; j < best.constraints.size() && j < names.size(); ++j) {
-    if (best.constraints[j] >= -feasible_tol) out.active_constraints.push_back(names[j]);
+    // Active: within 1e-4 of its limit (Ct, cavitation margin, m or rad): SLSQP stops a few 1e-6 inside.
+    if (best.constraints[j] >= -1e-4) out.active_constraints.push_back(names[j]);
     if (best.constraints[j] > best.constraints[worst]) worst = j;
   }
   if (!out.feasible && worst < names.size()) out.infeasible_constraint = names[worst];

@@ -29,7 +29,7 @@ struct TransientReport {
 struct OptimizeResult {
   Blade best_blade;
   Evaluation start, best;
-  std::vector<std::string> active_constraints;  // within 1e-6 of their limit at the best design
+  std::vector<std::string> active_constraints;  // within 1e-4 of their limit at the best design
   std::string algorithm, stop_reason;
   int evaluations = 0;
   long solves = 0;

@@ -1,5 +1,7 @@
 #include "hydrobem/optimize/transients.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "hydrobem/bem/solve.hpp"
@@ -40,8 +42,13 @@ std::vector<TransientReport> check_transients(const Study& s, const DesignPoint&
     if (!sum.events.empty()) r.event = sum.events.front();
     out.push_back(r);
   };
+  // On one thread: these runs are short, and the unsteady model's per-step synchronisation costs more than
+  // it saves on a busy machine (the results are the same for any thread count).
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
   if (t.current_step) run("current_step", *t.current_step, true);
   if (t.rpm_step) run("rpm_step", *t.rpm_step, false);
+  omp_set_num_threads(threads);
   return out;
 }
 
