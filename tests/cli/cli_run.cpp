@@ -1,7 +1,10 @@
 #include "cli_run.hpp"
 
+#include <catch2/catch.hpp>
+
 #include "../support/input_files.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +55,28 @@ std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
     rows.push_back(fields);
   }
   return rows;
+}
+
+std::size_t Table::col(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  REQUIRE(it != header.end());
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+double Table::number(std::size_t row, const std::string& name) const {
+  const std::string& cell = rows.at(row).at(col(name));
+  REQUIRE_FALSE(cell.empty());
+  return std::stod(cell);
+}
+
+Table table(const std::string& csv) {
+  auto rows = parse_csv(csv);
+  REQUIRE_FALSE(rows.empty());
+  Table t;
+  t.header = rows.front();
+  t.rows.assign(rows.begin() + 1, rows.end());
+  for (const auto& r : t.rows) REQUIRE(r.size() == t.header.size());
+  return t;
 }
 
 }  // namespace hydrobem::test

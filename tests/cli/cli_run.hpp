@@ -21,4 +21,15 @@ std::string source_path(const std::string& relative);  // HYDROBEM_SOURCE_DIR / 
 // CSV rows as strings; the header is row 0.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 
+// A CSV as header + rows, with cells by column name (a test failure for an unknown column, a row of another
+// width, or an empty cell read as a number).
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::size_t col(const std::string& name) const;
+  bool empty_cell(std::size_t row, const std::string& name) const { return rows.at(row).at(col(name)).empty(); }
+  double number(std::size_t row, const std::string& name) const;
+};
+Table table(const std::string& csv);
+
 }  // namespace hydrobem::test

@@ -27,6 +27,8 @@ namespace fs = std::filesystem;
 using Catch::Contains;
 using nlohmann::json;
 using hydrobem::test::parse_csv;
+using hydrobem::test::Table;
+using hydrobem::test::table;
 using hydrobem::test::run_cli;
 using hydrobem::test::slurp;
 using hydrobem::test::source_path;
@@ -62,34 +64,6 @@ json rm1_study() {
   return s;
 }
 
-// A CSV as header + rows, with numeric access by column name.
-struct Table {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    REQUIRE(it != header.end());
-    return static_cast<std::size_t>(it - header.begin());
-  }
-  bool empty_cell(std::size_t row, const std::string& name) const { return rows.at(row).at(col(name)).empty(); }
-  double number(std::size_t row, const std::string& name) const {
-    const std::string& cell = rows.at(row).at(col(name));
-    REQUIRE_FALSE(cell.empty());
-    return std::stod(cell);
-  }
-};
-
-Table table(const std::string& csv) {
-  auto rows = parse_csv(csv);
-  REQUIRE_FALSE(rows.empty());
-  Table t;
-  t.header = rows.front();
-  t.rows.assign(rows.begin() + 1, rows.end());
-  for (const auto& r : t.rows) REQUIRE(r.size() == t.header.size());
-  return t;
-}
-
-// `hydrobem ARGS` (in cwd), which must exit 0; its stdout as a table.
 Table cli_table(const std::string& args, const std::string& cwd = "") {
   const auto r = run_cli(args, cwd);
   INFO("hydrobem " << args << "\n" << r.err);

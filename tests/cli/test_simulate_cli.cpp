@@ -22,6 +22,8 @@ namespace fs = std::filesystem;
 using Catch::Contains;
 using nlohmann::json;
 using hydrobem::test::parse_csv;
+using Series = hydrobem::test::Table;
+constexpr auto series = hydrobem::test::table;
 using hydrobem::test::run_cli;
 using hydrobem::test::slurp;
 using hydrobem::test::source_path;
@@ -69,32 +71,6 @@ json transient_case() {
     "body_motion": { "harmonic": [{ "dof": "surge", "amplitude": 0.3, "period_s": 4, "phase_deg": 30 }] } })");
   c["blade"] = source_path("blades/rm1.json");
   return c;
-}
-
-// Column name → cells of a series CSV (header checked by the caller).
-struct Series {
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::size_t col(const std::string& name) const {
-    const auto it = std::find(header.begin(), header.end(), name);
-    REQUIRE(it != header.end());
-    return static_cast<std::size_t>(it - header.begin());
-  }
-  double number(std::size_t row, const std::string& name) const {
-    const std::string& cell = rows.at(row).at(col(name));
-    REQUIRE_FALSE(cell.empty());
-    return std::stod(cell);
-  }
-};
-
-Series series(const std::string& csv) {
-  auto rows = parse_csv(csv);
-  REQUIRE_FALSE(rows.empty());
-  Series s;
-  s.header = rows.front();
-  s.rows.assign(rows.begin() + 1, rows.end());
-  for (const auto& r : s.rows) REQUIRE(r.size() == s.header.size());
-  return s;
 }
 
 // The summary without the two fields that depend on the machine's speed.
