@@ -8,11 +8,11 @@
 #include "hydrobem/bem/integrate.hpp"
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/vec3.hpp"
 
 namespace hydrobem {
 
 namespace {
-inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 }  // namespace
 
 double skew_factor(SkewModel skew) {
@@ -30,8 +30,8 @@ FlowAxes flow_axes(double yaw, double tilt) {
 }
 
 ElementFrame element_frame(double r, double psi, double precone, const FlowAxes& axes) {
-  const double s = std::sin(psi), c = std::cos(psi), sl = std::sin(precone), cl = std::cos(precone);
-  ElementFrame f{{0.0, -s, c}, {0.0, -c, -s}, {cl, sl * s, -sl * c}, 0.0};
+  const double sl = std::sin(precone), cl = std::cos(precone);
+  ElementFrame f = unit_element_frame(std::cos(psi), std::sin(psi), cl, sl);
   const double p[3] = {r * sl, r * cl * f.er[1], r * cl * f.er[2]};  // position r (cos Λ e_r + sin Λ e_x)
   f.height = dot(p, axes.up);
   return f;

@@ -26,6 +26,12 @@ FlowAxes flow_axes(double yaw, double tilt);
 
 ElementFrame element_frame(double r, double psi, double precone, const FlowAxes& axes);
 
+// The unit vectors of that frame (height 0) from cos ψ, sin ψ and the precone's cosine and sine, for
+// callers that keep them (the unsteady mesh).
+inline ElementFrame unit_element_frame(double cos_psi, double sin_psi, double cos_cone, double sin_cone) {
+  return {{0.0, -sin_psi, cos_psi}, {0.0, -cos_psi, -sin_psi}, {cos_cone, sin_cone * sin_psi, -sin_cone * cos_psi}, 0.0};
+}
+
 // Local inflow of an element in frame f from the undisturbed velocity v0 there (rotor frame, m/s) and the
 // blade speed Ωr cos Λ: v0 projected on n and −e_t (model.md §6, §7 item 3).
 inline LocalInflow local_inflow(const double v0[3], const ElementFrame& f, double blade_speed) {

@@ -17,15 +17,6 @@ double Evaluation::max_violation() const {
 
 namespace {
 
-// The control point at which the start's chord peaks: outboard of it the chord may not grow.
-std::size_t chord_peak(const Parametrization& p) {
-  const VariableLayout& l = p.layout();
-  const std::vector<double> u = p.start();
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < l.chord_count; ++k)
-    if (u[l.chord_begin + k] > u[l.chord_begin + best]) best = k;
-  return best;
-}
 
 // Cavitation constraints −margin per element, at each listed speed (model.md §5, blade up: the shallowest).
 void cavitation(const Study& s, const DesignPoint& d, const std::vector<OperatingPoint>& ops, Evaluation& e) {
@@ -67,7 +58,7 @@ std::vector<std::string> constraint_names(const Study& s, const Parametrization&
   if (c.twist_nonincreasing)
     for (std::size_t k = 0; k + 1 < l.twist_count; ++k) n.push_back("twist_nonincreasing@" + l.names[l.twist_begin + k + 1]);
   if (c.chord_nonincreasing_outboard_of_max)
-    for (std::size_t k = chord_peak(p); k + 1 < l.chord_count; ++k)
+    for (std::size_t k = p.chord_peak(); k + 1 < l.chord_count; ++k)
       n.push_back("chord_nonincreasing@" + l.names[l.chord_begin + k + 1]);
   if (c.min_tip_chord) n.push_back("min_tip_chord_m");
   if (c.max_root_chord) n.push_back("max_root_chord_m");
@@ -150,7 +141,7 @@ Evaluation evaluate(const Study& s, const Parametrization& p, const std::vector<
   if (c.twist_nonincreasing)
     for (std::size_t k = 0; k + 1 < l.twist_count; ++k) e.constraints.push_back(val(l.twist_begin + k + 1) - val(l.twist_begin + k));
   if (c.chord_nonincreasing_outboard_of_max)
-    for (std::size_t k = chord_peak(p); k + 1 < l.chord_count; ++k)
+    for (std::size_t k = p.chord_peak(); k + 1 < l.chord_count; ++k)
       e.constraints.push_back(val(l.chord_begin + k + 1) - val(l.chord_begin + k));
   if (c.min_tip_chord) e.constraints.push_back(*c.min_tip_chord - val(l.chord_begin + l.chord_count - 1));
   if (c.max_root_chord) e.constraints.push_back(val(l.chord_begin) - *c.max_root_chord);

@@ -56,7 +56,11 @@ VariableLayout variable_layout(const Study& s) {
   return l;
 }
 
-Parametrization::Parametrization(const Study& s, Rotor start) : study_(s), start_(std::move(start)), layout_(variable_layout(s)) {}
+Parametrization::Parametrization(const Study& s, Rotor start) : study_(s), start_(std::move(start)), layout_(variable_layout(s)) {
+  const std::vector<double> u = this->start();
+  for (std::size_t k = 1; k < layout_.chord_count; ++k)
+    if (u[layout_.chord_begin + k] > u[layout_.chord_begin + chord_peak_]) chord_peak_ = k;
+}
 
 std::vector<double> Parametrization::start() const {
   const VariableLayout& l = layout_;

@@ -42,6 +42,8 @@ class Parametrization {
   Blade blade(const std::vector<double>& u) const;
   // Physical values (history units: m, deg, deg, λ or rpm).
   std::vector<double> reported(const std::vector<double>& u) const;
+  // The chord control point at which the start's chord peaks: outboard of it the chord may not grow.
+  std::size_t chord_peak() const { return chord_peak_; }
 
  private:
   double value(const std::vector<double>& u, std::size_t k) const {
@@ -53,6 +55,7 @@ class Parametrization {
   const Study& study_;
   Rotor start_;
   VariableLayout layout_;
+  std::size_t chord_peak_ = 0;
 };
 
 }  // namespace hydrobem

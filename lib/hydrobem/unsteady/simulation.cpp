@@ -8,6 +8,7 @@
 #include "hydrobem/bem/integrate.hpp"
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/vec3.hpp"
 #include "hydrobem/unsteady/oye_filter.hpp"
 
 namespace hydrobem {
@@ -38,12 +39,13 @@ Parameters make_parameters(const SimulationCase& c) {
     p.sin_psi.push_back(std::sin(psi));
   }
   // The trapezoid's weight of each element (zero load at hub and tip, model.md §3).
+  std::vector<double> span_weight;
   for (std::size_t i = 0; i < p.radii; ++i)
-    p.span_weight.push_back(span_integral(rotor, [&](std::size_t k) { return k == i ? 1.0 : 0.0; }));
+    span_weight.push_back(span_integral(rotor, [&](std::size_t k) { return k == i ? 1.0 : 0.0; }));
   double total = 0.0;
-  for (std::size_t i = 0; i < p.radii; ++i) total += rotor.elements[i].r * p.span_weight[i];
+  for (std::size_t i = 0; i < p.radii; ++i) total += rotor.elements[i].r * span_weight[i];
   for (std::size_t i = 0; i < p.radii; ++i) {
-    p.area_weight.push_back(total > 0.0 ? rotor.elements[i].r * p.span_weight[i] / total : 0.0);
+    p.area_weight.push_back(total > 0.0 ? rotor.elements[i].r * span_weight[i] / total : 0.0);
     p.tau2_ratio.push_back(oye_tau2_ratio(rotor.elements[i].r / rotor.tip_radius));
     p.loss.push_back(loss_geometry(section(rotor, i, 0.0), c.options));
     p.unloaded.push_back(!(loss_factor(p.loss.back(), 1.0) > 0.0));
@@ -69,7 +71,6 @@ Workspace make_workspace(const Parameters& p) {
 
 namespace {
 
-inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // The pose of the rotor frame and the current at one time: every point's inflow follows from it.
 struct StepFrame {
@@ -123,10 +124,7 @@ PointFlow point_flow(const Parameters& p, const StepFrame& k, std::size_t i, con
 }
 
 // Unit frame (vectors only) of azimuth ψ given by its cosine and sine.
-ElementFrame unit_frame(const Parameters& p, double c, double s) {
-  const double sl = p.sin_cone, cl = p.cos_cone;
-  return {{0.0, -s, c}, {0.0, -c, -s}, {cl, sl * s, -sl * c}, 0.0};
-}
+ElementFrame unit_frame(const Parameters& p, double c, double s) { return unit_element_frame(c, s, p.cos_cone, p.sin_cone); }
 
 // |V0'| at the hub: the advection speed of τ1 and the direction of the wake skew.
 void hub_flow(const StepFrame& k, const SimulationCase& c, double v[3]) {

@@ -28,8 +28,7 @@ struct Parameters {
   std::size_t radii = 0, azimuths = 0;
   std::vector<double> cos_psi, sin_psi;  // node azimuths ψ_j = 2πj/N_ψ
   double cos_cone = 1.0, sin_cone = 0.0;  // precone
-  std::vector<double> span_weight;       // ∫ f dr = Σ_i span_weight_i f_i (model.md §3's trapezoid)
-  std::vector<double> area_weight;       // per radius, r_i span_weight_i / Σ: area averages over the disc
+  std::vector<double> area_weight;       // per radius, r_i w_i / Σ r w (w: model.md §3's trapezoid weights)
   std::vector<double> tau2_ratio;        // τ2/τ1 per radius (model.md §7 item 5)
   std::vector<LossGeometry> loss;        // Prandtl's arguments per radius
   std::vector<char> unloaded;            // F = 0 at that radius (tip or hub with that loss on)

@@ -1,0 +1,8 @@
+#pragma once
+// Three-vectors as double[3] in the rotor frame (model.md §1).
+
+namespace hydrobem {
+
+inline double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+}  // namespace hydrobem
