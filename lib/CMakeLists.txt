@@ -10,7 +10,7 @@ function(hydrobem_layer name)
 endfunction()
 
 hydrobem_layer(core SOURCES hydrobem/core/error.cpp)
-hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp
+hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp hydrobem/polar/element_polar.cpp hydrobem/polar/blend.cpp
                hydrobem/polar/rotational.cpp hydrobem/polar/polar_info.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)

@@ -1,5 +1,7 @@
 // hydrobem design: the classical optimum rotor (model.md §9) at a design TSR, written as a blade file.
 #include <filesystem>
+#include <algorithm>
+#include <deque>
 #include <map>
 #include <memory>
 
@@ -8,6 +10,7 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_file.hpp"
+#include "hydrobem/io/polar_write.hpp"
 #include "hydrobem/io/text.hpp"
 #include "hydrobem/optimize/design.hpp"
 #include "hydrobem/polar/viterna.hpp"
@@ -90,10 +93,15 @@ int run(const DesignArgs& a) {
   bf.blade = design_blade(s);
   // The loader extends every table to 360° (Viterna, AR from the designed chord); say now if one cannot be.
   const ViternaOptions extension = default_extension(bf.blade);
-  for (std::size_t i = 0; i < spec.size(); ++i)
-    for (std::size_t t = 0; t < s.airfoils[i].tables.size(); ++t)
-      if (const auto why = extension_problem(s.airfoils[i].tables[t], extension))
-        problems.add("--airfoils", "'" + spec[i].file + "' table " + std::to_string(t + 1) + " cannot be extended to 360 degrees: " + *why);
+  for (std::size_t i = 0; i < bf.blade.airfoils.size(); ++i)
+    for (std::size_t t = 0; t < bf.blade.airfoils[i].tables.size(); ++t)
+      if (const auto why = extension_problem(bf.blade.airfoils[i].tables[t], extension))
+        problems.add("--airfoils", "'" + (i < spec.size() ? spec[i].file : bf.blade.airfoils[i].name) + "' table " +
+                                       std::to_string(t + 1) + " cannot be extended to 360 degrees: " + *why);
+  const bool blends = bf.blade.airfoils.size() > spec.size();
+  if (blends && a.output == "-")
+    problems.add("--output", "this design blends airfoils between stations and writes the blends beside the blade "
+                             "file: give a file, not '-'");
   problems.throw_if_any("command line");
 
   bf.name = a.name.empty() ? (a.output == "-" ? std::string("design") : fs::path(a.output).stem().string()) : a.name;
@@ -101,19 +109,39 @@ int run(const DesignArgs& a) {
               num(a.tip_radius) + " --hub-radius " + num(a.hub_radius) + " --airfoils " + a.airfoils + " --method " +
               a.method + " --alpha-design " + a.alpha_design + " --elements " + std::to_string(a.elements) + " --fluid " + a.fluid;
   if (a.fluid == "freshwater") bf.fluid = {998.0, 1.0e-6, 2339.0, 101325.0, 9.81};  // 20 °C
-  // Airfoil paths relative to the output's directory; names from the files' stems, made unique.
+  // Airfoil paths relative to the output's directory; names from the files' stems, made unique. The
+  // blends go to <stem>_airfoils/ beside the blade file, so that it stands on its own.
   const fs::path out_dir = a.output == "-" ? fs::current_path() : fs::absolute(fs::path(a.output)).parent_path();
-  for (std::size_t i = 0; i < spec.size(); ++i) {
+  const fs::path folder = fs::path(a.output).stem().string() + "_airfoils";
+  std::deque<io::OutputFile> blend_files;  // committed with the blade file, after it is complete
+  for (std::size_t i = 0; i < bf.blade.airfoils.size(); ++i) {
     io::AirfoilRef ref;
-    ref.name = fs::path(spec[i].file).stem().string();
-    for (const auto& other : bf.airfoils)
-      if (other.name == ref.name) ref.name += "_" + std::to_string(i + 1);
-    ref.file = fs::relative(fs::absolute(spec[i].file), out_dir).generic_string();
-    bf.blade.airfoils[i].name = ref.name;
+    Polar& p = bf.blade.airfoils[i];
+    if (i < spec.size()) {
+      ref.name = fs::path(spec[i].file).stem().string();
+      for (const auto& other : bf.airfoils)
+        if (other.name == ref.name) ref.name += "_" + std::to_string(i + 1);
+      ref.file = fs::relative(fs::absolute(spec[i].file), out_dir).generic_string();
+      p.name = ref.name;
+    } else {
+      const Station& first = *std::find_if(bf.blade.stations.begin(), bf.blade.stations.end(),
+                                           [&](const Station& st) { return st.airfoil == i; });
+      const auto mix = design_airfoil(s, first.r / s.tip_radius);
+      ref.name = bf.airfoils[mix.lo].name + "_" + bf.airfoils[mix.lo + 1].name + p.name.substr(p.name.rfind("_w"));
+      ref.file = (folder / (ref.name + ".json")).generic_string();
+      p.name = ref.name;
+      p.source = "hydrobem design: (1 - w) " + bf.airfoils[mix.lo].name + " + w " + bf.airfoils[mix.lo + 1].name +
+                 ", w = " + num(mix.w) + " (linear in r/R between " + num(s.airfoil_r_over_R[mix.lo]) + " and " +
+                 num(s.airfoil_r_over_R[mix.lo + 1]) + ")";
+      if (blend_files.empty()) fs::create_directories(out_dir / folder);
+      blend_files.emplace_back((out_dir / ref.file).string());
+      blend_files.back().write(io::polar_json(p));
+    }
     bf.airfoils.push_back(ref);
   }
   io::OutputFile out(a.output);
   out.write(io::blade_file_json(bf));
+  for (auto& f : blend_files) f.commit();
   out.commit();
   return 0;
 }
@@ -127,8 +155,8 @@ Command add_design(CLI::App& root) {
   app->add_option("--blades", a->blades, "Number of blades")->required();
   app->add_option("--tip-radius", a->tip_radius, "Tip radius R (m)")->required();
   app->add_option("--hub-radius", a->hub_radius, "Hub radius (m): the first station")->required();
-  app->add_option("--airfoils", a->airfoils, "r/R:polar-file,... along the span (JSON, CSV or AeroDyn polars); each "
-                                             "station takes the nearest")->required();
+  app->add_option("--airfoils", a->airfoils, "r/R:polar-file,... along the span (JSON, CSV or AeroDyn polars), blended "
+                                             "linearly in r/R between them; blends are written to <stem>_airfoils/")->required();
   app->add_option("--method", a->method, "schmitz (with wake rotation) or betz (a = 1/3, none)")
       ->check(CLI::IsMember({"schmitz", "betz"}))->default_str("schmitz");
   app->add_option("--alpha-design", a->alpha_design, "Design angle of attack: best-ld (each polar's best cl/cd in its "

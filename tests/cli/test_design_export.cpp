@@ -23,6 +23,16 @@ using hydrobem::test::temp_dir;
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
 
+// The import command an export's README gives (its ```sh block, continuation lines joined), without
+// the leading "hydrobem "; empty when there is none.
+std::string readme_import(const std::string& note) {
+  const auto start = note.find("```sh\nhydrobem ");
+  if (start == std::string::npos) return "";
+  std::string cmd = note.substr(start + 15, note.find("\n```", start + 6) - start - 15);
+  for (std::size_t p; (p = cmd.find("\\\n")) != std::string::npos;) cmd.replace(p, 2, " ");
+  return cmd;
+}
+
 // Polars relative to blades/ (design runs there): a JSON polar spanning ±180° and a CSV one that does not.
 const std::string spec = "0.2:polars/naca44xx/naca4412.json,1.0:polars/naca44xx/naca4421_re1.0e6.csv";
 const std::string base = "design --tsr 6 --blades 3 --tip-radius 5 --hub-radius 0.5 --airfoils " + spec;
@@ -48,6 +58,22 @@ TEST_CASE("cli design: writes a blade file that loads and runs, polars relative 
   CHECK(j["stations"][24]["airfoil"] == "naca4421_re1.0e6");
   CHECK(j["airfoils"]["naca4412"]["file"] ==
         fs::relative(source_path("blades/polars/naca44xx/naca4412.json"), fs::canonical(dir)).generic_string());
+  // Stations between r/R 0.2 and 1.0 carry blends of the two, written beside the blade file.
+  int blends = 0;
+  for (const auto& st : j["stations"]) {
+    const std::string af = st["airfoil"];
+    const double x = st["r_m"].get<double>() / 5.0;
+    if (x <= 0.2) CHECK(af == "naca4412");
+    if (x > 0.2 && x < 1.0) {
+      ++blends;
+      CHECK_THAT(af, Catch::StartsWith("naca4412_naca4421_re1.0e6_w"));
+      const std::string file = j["airfoils"][af]["file"];
+      CHECK(file == "rotor_airfoils/" + af + ".json");
+      const auto p = nlohmann::json::parse(slurp(dir + "/" + file));
+      CHECK_THAT(p["source"].get<std::string>(), Contains("hydrobem design: (1 - w) naca4412 + w naca4421_re1.0e6"));
+    }
+  }
+  CHECK(blends == 18);  // of 25 cosine-spaced stations, 6 lie at r/R <= 0.2 and one at the tip
 
   // Every command that reads blade files takes it, from any working directory.
   const auto c = run_cli("curve " + q(dir + "/rotor.json") + " --tsr 4:8:1 --speed 2", "/");
@@ -109,6 +135,12 @@ TEST_CASE("cli design: bad options exit 2 naming the option and the rule, no fil
   fails(head + "1.5:polars/naca44xx/naca4412.json", "--airfoils", "r/R must lie within [0, 1]");
   fails("design --tsr 0.3 --blades 1 --tip-radius 5 --hub-radius 0.5 --airfoils " + spec, "--tsr", "exceeds the tip radius");
   fails("design --blades 3 --tip-radius 5 --hub-radius 0.5 --airfoils " + spec, "--tsr", "required");
+  {  // blends are written beside the blade file, so it cannot go to standard output
+    const auto r = run_cli(base + " -o -", source_path("blades"));
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains("--output") && Contains("give a file"));
+    CHECK(r.out.empty());
+  }
 
   {  // every problem at once
     const auto r = run_cli("design --tsr -1 --blades 0 --tip-radius 5 --hub-radius 0.5 --elements 1 --airfoils " + spec + out,
@@ -137,10 +169,8 @@ TEST_CASE("cli export aerodyn: the round trip through import aerodyn reproduces 
     CHECK_THAT(dat, Contains(b == "rm1" ? "  32   NumBlNds" : "  19   NumBlNds"));
 
     // The note's own import command, run in the export directory.
-    const auto start = note.find("```sh\nhydrobem ");
-    REQUIRE(start != std::string::npos);
-    std::string cmd = note.substr(start + 15, note.find("\n```", start + 6) - start - 15);
-    for (std::size_t p; (p = cmd.find("\\\n")) != std::string::npos;) cmd.replace(p, 2, " ");
+    const std::string cmd = readme_import(note);
+    REQUIRE_FALSE(cmd.empty());
     const auto imp = run_cli(cmd, dir + "/ad");
     INFO(cmd << "\n" << imp.err);
     REQUIRE(imp.exit_code == 0);
@@ -165,8 +195,13 @@ TEST_CASE("cli export aerodyn: a designed blade round-trips too - and what AeroD
   REQUIRE(e.exit_code == 0);
   CHECK(fs::exists(dir + "/ad/naca4412.dat"));
   CHECK(fs::exists(dir + "/ad/naca4421_re1.0e6.dat"));
-  const auto imp = run_cli("import aerodyn d_AeroDyn_Blade.dat --airfoils naca4412.dat naca4421_re1.0e6.dat --blades 3 "
-                           "--hub-radius 0.5 -o d.json", dir + "/ad");
+  const auto blade = nlohmann::json::parse(slurp(dir + "/d.json"));
+  std::size_t dat = 0;
+  for (const auto& f : fs::directory_iterator(dir + "/ad")) dat += f.path().extension() == ".dat";
+  CHECK(dat == blade["airfoils"].size() + 1);  // every airfoil (blends included) and the blade file
+  const std::string cmd = readme_import(slurp(dir + "/ad/d_README.md"));
+  REQUIRE_FALSE(cmd.empty());
+  const auto imp = run_cli(cmd, dir + "/ad");
   INFO(imp.err);
   REQUIRE(imp.exit_code == 0);
   const auto a = run_cli("curve d.json --tsr 3:9:0.5", dir), b = run_cli("curve ad/d.json --tsr 3:9:0.5", dir);

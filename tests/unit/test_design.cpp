@@ -80,12 +80,13 @@ TEST_CASE("design: Glauert's ideal-rotor integral reproduces the tabulated Cp_ma
   CHECK(glauert_cp(1000.0) == Approx(16.0 / 27.0).epsilon(1e-5));  // no wake-rotation loss in the limit
 }
 
-TEST_CASE("design: stations are cosine-spaced from hub to tip, each with the nearest airfoil", "[design]") {
+TEST_CASE("design: stations are cosine-spaced from hub to tip, airfoils blended linearly in r/R", "[design]") {
   DesignSettings s = ideal_settings(DesignMethod::schmitz);
   s.tip_radius = 5.0;
   s.hub_radius = 0.5;
   s.stations = 11;
-  Polar inner = test::linear_lift_polar(), outer = test::linear_lift_polar();
+  Polar inner = test::linear_lift_polar(0.01), outer = test::linear_lift_polar(0.02);
+  for (double& cl : outer.tables[0].cl) cl *= 0.8;
   inner.name = "inner", outer.name = "outer";
   s.airfoil_r_over_R = {0.2, 0.6};
   s.airfoils = {inner, outer};
@@ -96,9 +97,30 @@ TEST_CASE("design: stations are cosine-spaced from hub to tip, each with the nea
   CHECK(b.stations.back().r == 5.0);
   CHECK(b.stations[5].r == Approx(2.75).epsilon(1e-15));  // the middle of a cosine spacing
   CHECK(b.stations[1].r - b.stations[0].r < b.stations[6].r - b.stations[5].r);
-  for (const auto& st : b.stations) CHECK(st.airfoil == (st.r / 5.0 <= 0.4 ? 0u : 1u));
+  int blended = 0;
+  for (const auto& st : b.stations) {
+    const double x = st.r / 5.0;
+    INFO("r/R " << x);
+    if (x <= 0.2) CHECK(st.airfoil == 0u);  // flat beyond the first and last positions
+    else if (x >= 0.6) CHECK(st.airfoil == 1u);
+    else {
+      ++blended;
+      REQUIRE(st.airfoil >= 2u);
+      const double w = (x - 0.2) / 0.4;
+      const PolarTable& t = b.airfoils[st.airfoil].tables.at(0);
+      for (std::size_t i = 0; i < t.size(); i += 37) {
+        CHECK(t.cl[i] == Approx((1 - w) * 2 * pi * t.alpha[i] + w * 0.8 * 2 * pi * t.alpha[i]).margin(1e-12));
+        CHECK(t.cd[i] == Approx((1 - w) * 0.01 + w * 0.02).epsilon(1e-12));
+      }
+      // Designed with the polar it has: the chord is Schmitz's with the blend's cl at 6 deg.
+      const double lr = 6.0 * x, phi = (2.0 / 3.0) * std::atan(1.0 / lr);
+      const double cl = ((1 - w) + 0.8 * w) * 2 * pi * 6.0 * deg;
+      CHECK(st.chord == Approx(8 * pi * st.r * (1 - std::cos(phi)) / (3 * cl)).epsilon(1e-12));
+    }
+  }
+  CHECK(blended >= 3);
+  CHECK(b.airfoils.size() == 2u + blended);
   CHECK(b.elements.source == Elements::Source::stations);
-  CHECK(b.airfoils.size() == 2);
   CHECK(validate(b).empty());
 }
 

@@ -393,7 +393,8 @@ TEST_CASE("study file: a design start is the design command's blade", "[io][stud
     CHECK(s.blade.stations[i].twist == expected.stations[i].twist);
     CHECK(s.blade.stations[i].airfoil == expected.stations[i].airfoil);
   }
-  REQUIRE(s.blade.airfoils.size() == 2);
+  REQUIRE(s.blade.airfoils.size() == expected.airfoils.size());  // the two and their blends
+  CHECK(s.blade.airfoils.size() > 2);
   CHECK(s.blade.airfoils[1].name == settings.airfoils[1].name);
   CHECK(s.env.fluid.density == hydrobem::fresh_water().density);
   CHECK(s.env.fluid.kinematic_viscosity == hydrobem::fresh_water().kinematic_viscosity);
@@ -832,7 +833,7 @@ TEST_CASE("study file: cavitation needs a hub depth and cp_min", "[io][study_fil
     json s = with("/constraints", cavitation);
     s["start"] = {{"design", d}};
     const auto [path, o] = load_in(dir, s);
-    CHECK_PROBLEM(path, o, "/constraints/cavitation", "needs cp_min in every polar (none in NACA 4412)");
+    CHECK_PROBLEM(path, o, "/constraints/cavitation", "needs cp_min in every polar (none in NACA 4412, NACA 4421_NACA 4412_w");
   }
   SECTION("a safety factor below 1, speeds not positive") {
     const auto [path, o] = load("cavitation-values", with("/constraints", {{"cavitation", {{"sf", 0.8}, {"speeds_mps", {0, 3}}}}}));

@@ -13,6 +13,7 @@ std::string polar_json(const Polar& polar, const ordered_json& extra) {
   ordered_json j;
   j["schema_version"] = 1;
   j["name"] = polar.name;
+  if (!polar.source.empty()) j["source"] = polar.source;
   for (const auto& [key, value] : extra.items()) j[key] = value;
   auto tables = ordered_json::array();
   for (const auto& t : polar.tables) {

@@ -483,9 +483,11 @@ void read_constraints(const json& j, Study& s, const Named& n, const std::option
       p.add(o.at("cavitation"), "needs the hub depth below the free surface (model.md §5): set " + *start);
     if (start) {
       std::string missing;
+      int count = 0;
       for (const auto& a : s.blade.airfoils)
-        if (!a.has_cp_min()) missing += (missing.empty() ? "" : ", ") + a.name;
-      if (!missing.empty()) p.add(o.at("cavitation"), "needs cp_min in every polar (none in " + missing + ")");
+        if (!a.has_cp_min() && ++count <= 3) missing += (missing.empty() ? "" : ", ") + a.name;
+      if (count > 3) missing += " and " + std::to_string(count - 3) + " more";  // a design's blends
+      if (count > 0) p.add(o.at("cavitation"), "needs cp_min in every polar (none in " + missing + ")");
     }
     if (co.valid() && speeds) c.cavitation = limit;
   }

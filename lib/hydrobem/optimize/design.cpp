@@ -1,9 +1,13 @@
 #include "hydrobem/optimize/design.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/interp.hpp"
+#include "hydrobem/polar/blend.hpp"
 #include "hydrobem/polar/polar_info.hpp"
 
 namespace hydrobem {
@@ -23,12 +27,41 @@ SectionDesign section_design(const Polar& p, const std::optional<double>& alpha_
 
 }  // namespace
 
-std::size_t design_airfoil(const DesignSettings& s, double r_over_R) {
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < s.airfoil_r_over_R.size(); ++i)
-    if (std::fabs(s.airfoil_r_over_R[i] - r_over_R) < std::fabs(s.airfoil_r_over_R[best] - r_over_R)) best = i;
-  return best;
+AirfoilMix design_airfoil(const DesignSettings& s, double r_over_R) {
+  const auto& x = s.airfoil_r_over_R;
+  if (r_over_R <= x.front()) return {0, 0.0};
+  if (r_over_R >= x.back()) return {x.size() - 1, 0.0};
+  std::size_t i = 0;
+  while (x[i + 1] <= r_over_R) ++i;  // x[i] <= r/R < x[i + 1]
+  return {i, (r_over_R - x[i]) / (x[i + 1] - x[i])};
 }
+
+namespace {
+
+// Each station's polar: an index into `airfoils`, which gains one blend per station between two airfoils.
+std::vector<std::size_t> station_polars(const DesignSettings& s, std::vector<Polar>& airfoils) {
+  airfoils = s.airfoils;
+  std::vector<std::size_t> out;
+  for (double r : design_radii(s)) {
+    const AirfoilMix m = design_airfoil(s, r / s.tip_radius);
+    if (m.w == 0.0) {
+      out.push_back(m.lo);
+      continue;
+    }
+    Polar p = blend(s.airfoils[m.lo], s.airfoils[m.lo + 1], m.w);
+    char weight[16];
+    std::snprintf(weight, sizeof weight, "%.4f", m.w);
+    p.name = s.airfoils[m.lo].name + "_" + s.airfoils[m.lo + 1].name + "_w" + weight;
+    const std::string base = p.name;
+    for (int k = 2; std::any_of(airfoils.begin(), airfoils.end(), [&](const Polar& q) { return q.name == p.name; }); ++k)
+      p.name = base + "_" + std::to_string(k);
+    out.push_back(airfoils.size());
+    airfoils.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace
 
 std::vector<double> design_radii(const DesignSettings& s) {
   const int n = s.stations;
@@ -88,20 +121,30 @@ std::vector<Problem> validate(const DesignSettings& s) {
     if (s.airfoils[i].tables.empty()) p.push_back({"airfoils/" + std::to_string(i), "polar '" + s.airfoils[i].name + "' has no table"});
   if (!p.empty()) return p;
 
-  // Each airfoil some station uses must give lift at its design angle, inside its data.
-  std::vector<char> used(s.airfoils.size(), 0);
-  for (double r : design_radii(s)) used[design_airfoil(s, r / s.tip_radius)] = 1;
-  for (std::size_t i = 0; i < s.airfoils.size(); ++i) {
-    if (!used[i]) continue;
-    const std::string at = "airfoils/" + std::to_string(i);
-    const PolarTable& t = s.airfoils[i].tables.front();
-    const SectionDesign d = section_design(s.airfoils[i], s.alpha_design);
+  // Each station's polar (an airfoil or a blend of two) must give lift at its design angle, inside its data.
+  std::vector<Polar> polars;
+  std::vector<std::size_t> at_station;
+  try {
+    at_station = station_polars(s, polars);
+  } catch (const std::invalid_argument& e) {
+    p.push_back({"airfoils", std::string("cannot blend neighbouring airfoils: ") + e.what()});
+    return p;
+  }
+  std::vector<char> checked(polars.size(), 0);
+  const auto radii = design_radii(s);
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const std::size_t i = at_station[k];
+    if (checked[i]) continue;
+    checked[i] = 1;
+    const std::string at = "airfoils/" + std::to_string(design_airfoil(s, radii[k] / s.tip_radius).lo);
+    const PolarTable& t = polars[i].tables.front();
+    const SectionDesign d = section_design(polars[i], s.alpha_design);
     if (s.alpha_design && !(d.alpha >= t.alpha.front() && d.alpha <= t.alpha.back()))
-      bad(at, "polar '" + s.airfoils[i].name + "': the design angle lies outside its first table's range [" +
+      bad(at, "polar '" + polars[i].name + "': the design angle lies outside its first table's range [" +
                   message_number(t.alpha.front() / deg) + ", " + message_number(t.alpha.back() / deg) + "] deg",
           d.alpha / deg);
     else if (!(d.cl > 0.0))
-      bad(at, "polar '" + s.airfoils[i].name + "': cl at the design angle " + message_number(d.alpha / deg) +
+      bad(at, "polar '" + polars[i].name + "': cl at the design angle " + message_number(d.alpha / deg) +
                   " deg must be > 0 (the optimum chord is 1/cl)", d.cl);
   }
   if (!p.empty()) return p;
@@ -122,13 +165,14 @@ Blade design_blade(const DesignSettings& s) {
   b.blades = s.blades;
   b.tip_radius = s.tip_radius;
   b.hub_radius = s.hub_radius;
-  b.airfoils = s.airfoils;
   b.elements = Elements::stations();
-  for (double r : design_radii(s)) {
-    const std::size_t af = design_airfoil(s, r / s.tip_radius);
-    const SectionDesign d = section_design(s.airfoils[af], s.alpha_design);
+  const auto at_station = station_polars(s, b.airfoils);
+  const auto radii = design_radii(s);
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k];
+    const SectionDesign d = section_design(b.airfoils[at_station[k]], s.alpha_design);
     const DesignSection o = optimum_section(s.method, s.blades, r, s.tsr * r / s.tip_radius, d.cl);
-    b.stations.push_back({r, o.chord, o.phi - d.alpha, af});  // θ = φ − α_d at pitch 0 (§3)
+    b.stations.push_back({r, o.chord, o.phi - d.alpha, at_station[k]});  // θ = φ − α_d at pitch 0 (§3)
   }
   return b;
 }

@@ -18,10 +18,8 @@ struct DesignSettings {
   double tsr = 7.0;
   int blades = 3;
   double tip_radius = 1.0, hub_radius = 0.1;  // m
-  // Airfoils along the span: polars placed at r/R (increasing, in [0, 1]). Each station takes the one
-  // placed nearest (inboard on a tie; flat beyond the first and last), because a blade file whose stations
-  // are its elements gives each element its station's polar unblended (make_rotor): designing with a
-  // blend the analysis does not use would put those stations off their design angle.
+  // Airfoils along the span: polars placed at r/R (increasing, in [0, 1]), blended linearly in r/R
+  // between neighbours as blade files blend their stations' airfoils (flat beyond the first and last).
   std::vector<double> airfoil_r_over_R;
   std::vector<Polar> airfoils;
   DesignMethod method = DesignMethod::schmitz;
@@ -33,15 +31,21 @@ struct DesignSettings {
 // "stations", "alpha_design", "airfoils" or "airfoils/<i>" (the design command maps them to its options).
 std::vector<Problem> validate(const DesignSettings& s);
 
-// The optimum blade: stations with chord and twist (pitch 0), the airfoils as given, "elements":
-// "stations" (a valid DesignSettings: validate() first).
+// The optimum blade: stations with chord and twist (pitch 0) and "elements": "stations" (a valid
+// DesignSettings: validate() first). Its airfoils are the given ones, then one blended polar per station
+// that lies between two of them (polar/blend.hpp), named "<a>_<b>_w<weight>": each station is designed
+// and analysed with the polar it has.
 Blade design_blade(const DesignSettings& s);
 
 // The pieces of design_blade, for tests and the optimiser's start.
 // Station radii r_i = h + (R − h)(1 − cos(π i/(n − 1)))/2, i = 0 … n − 1: finer at both ends.
 std::vector<double> design_radii(const DesignSettings& s);
-// Index of the airfoil a station at r/R takes (nearest position, inboard on a tie).
-std::size_t design_airfoil(const DesignSettings& s, double r_over_R);
+// The airfoils a station at r/R blends: (1 − w)·airfoils[lo] + w·airfoils[lo + 1], w = 0 when it takes one.
+struct AirfoilMix {
+  std::size_t lo = 0;
+  double w = 0.0;
+};
+AirfoilMix design_airfoil(const DesignSettings& s, double r_over_R);
 struct DesignSection {
   double phi = 0.0, chord = 0.0;  // inflow angle (rad) and chord (m) of the optimum annulus
 };
