@@ -4,6 +4,7 @@
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/interp.hpp"
+#include "hydrobem/polar/blend.hpp"
 #include "hydrobem/polar/element_polar.hpp"
 
 using namespace hydrobem;
@@ -84,4 +85,32 @@ TEST_CASE("cp_min is available only when both blended airfoils carry it", "[elem
   CHECK(ElementPolar::from(a).has_cp_min());
   CHECK_FALSE(ElementPolar::blend(a, b, 0.5).has_cp_min());
   CHECK(std::isnan(ElementPolar::blend(a, b, 0.5).lookup(0.1, 1e6).cp_min));
+}
+
+TEST_CASE("a polar blend keeps only the alpha range both cover, on the union of their grids", "[element_polar][blend]") {
+  // Uncorrected data: a over [-10, 20] deg every 2 deg, b over [-6, 24] deg every 3 deg; both linear in α.
+  const auto linear = [](double lo, double hi, double step, double slope, double cd) {
+    PolarTable t;
+    t.re = 1e6;
+    for (double d = lo; d <= hi + 1e-12; d += step) {
+      t.alpha.push_back(d * pi / 180.0);
+      t.cl.push_back(slope * d * pi / 180.0);
+      t.cd.push_back(cd);
+    }
+    return Polar{"p", {t}};
+  };
+  const Polar a = linear(-10, 20, 2, 6.0, 0.01), b = linear(-6, 24, 3, 5.0, 0.03);
+  const Polar m = blend(a, b, 0.25);
+  REQUIRE(m.tables.size() == 1u);
+  const PolarTable& t = m.tables[0];
+  CHECK(t.alpha.front() == Approx(-6 * pi / 180.0).epsilon(1e-14));
+  CHECK(t.alpha.back() == Approx(20 * pi / 180.0).epsilon(1e-14));
+  CHECK(t.size() == 18u);  // a's 14 points in [-6, 20] and b's 9, of which -6, 0, 6, 12 and 18 are common
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    CHECK(t.cl[i] == Approx((0.75 * 6.0 + 0.25 * 5.0) * t.alpha[i]).margin(1e-13));
+    CHECK(t.cd[i] == Approx(0.015).epsilon(1e-14));
+  }
+  CHECK(t.cm.empty());
+  CHECK(t.cp_min.empty());
+  CHECK_THROWS_AS(blend(linear(-10, 0, 2, 6.0, 0.01), linear(2, 10, 2, 6.0, 0.01), 0.5), std::invalid_argument);
 }
