@@ -105,8 +105,11 @@ TEST_CASE("fit recovers a perturbed blade's Cp and Ct curves", "[optimize][fit]"
   CHECK(rms_ct < 0.005);
 }
 
-TEST_CASE("an RM1 max-cp study under thrust and cavitation limits improves Cp and keeps every limit", "[optimize][rm1]") {
-  const io::BladeFile rm1 = test::shipped("rm1");
+namespace {
+
+// The issue's RM1 study (acceptance 2): chord and twist at 6 points, pitch and TSR free, Ct <= 0.85, shape
+// limits, cavitation-free at 3 m/s unless `cavitation` is false.
+Study rm1_study(const io::BladeFile& rm1, bool cavitation) {
   Study s;
   s.name = "rm1";
   s.blade = rm1.blade;
@@ -120,39 +123,77 @@ TEST_CASE("an RM1 max-cp study under thrust and cavitation limits improves Cp an
   s.variables.pitch = Interval{-10.0 * deg, 20.0 * deg};
   s.variables.tsr = Interval{3.0, 12.0};
   s.constraints.ct_max = 0.85;
-  s.constraints.cavitation = CavitationLimit{1.0, {3.0}};
+  if (cavitation) s.constraints.cavitation = CavitationLimit{1.0, {3.0}};
   s.constraints.chord_nonincreasing_outboard_of_max = true;
   s.constraints.twist_nonincreasing = true;
   s.constraints.min_tip_chord = 0.1;
   s.constraints.max_root_chord = 1.5;
   s.algorithm.name = "LD_SLSQP";
+  return s;
+}
+
+struct Reference {
+  double cp = 0.0, tsr = 0.0, pitch = 0.0;
+};
+
+// RM1's own best under the study's limits, found without the optimiser: a grid over TSR 3–12 (step 0.05)
+// and pitch −3–3° (step 0.25°).
+Reference rm1_reference(const io::BladeFile& rm1, const Study& s) {
+  const Rotor rotor = make_rotor(rm1.blade);
+  const double R = rotor.disc_radius();
+  Reference best;
+  for (int ip = -12; ip <= 12; ++ip)
+    for (int it = 0; it <= 180; ++it) {
+      const double tsr = 3.0 + 0.05 * it, pitch = 0.25 * ip * deg;
+      const RotorPerformance q = solve(rotor, rm1.fluid, {2.0, tsr * 2.0 / R, pitch}, s.model);
+      if (!(q.ct <= 0.85) || q.cp <= best.cp) continue;
+      if (s.constraints.cavitation) {
+        const OperatingPoint at3{3.0, tsr * 3.0 / R, pitch};
+        if (min_cavitation_margin(rotor, s.env, at3, solve_elements(rotor, s.env.fluid, at3, s.model), 0.0, 1.0) < 0.0) continue;
+      }
+      best = {q.cp, tsr, pitch};
+    }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("an RM1 max-cp study under thrust and cavitation limits improves Cp and keeps every limit", "[optimize][rm1]") {
+  const io::BladeFile rm1 = test::shipped("rm1");
+  const Study s = rm1_study(rm1, true);
   const OptimizeResult r = optimize(s);
   const Rotor best = make_rotor(r.best_blade);
-  // RM1 itself cavitates at 3 m/s at its TSR 7 (margin −0.33): the comparison is its best cavitation-free
-  // operating point at pitch 0, TSR scanned in steps of 0.05.
-  const Rotor rm1_rotor = make_rotor(rm1.blade);
-  RotorPerformance start;
-  for (double tsr = 3.0; tsr <= 12.0; tsr += 0.05) {
-    const OperatingPoint at3{3.0, tsr * 3.0 / 10.0, 0.0};
-    const double m = min_cavitation_margin(rm1_rotor, s.env, at3, solve_elements(rm1_rotor, s.env.fluid, at3, s.model), 0.0, 1.0);
-    const RotorPerformance q = solve(rm1_rotor, rm1.fluid, {2.0, tsr * 2.0 / 10.0, 0.0}, s.model);
-    if (m >= 0.0 && q.ct <= 0.85 && q.cp > start.cp) start = q;
-  }
+  // RM1 itself cavitates at 3 m/s at its TSR 7 (margin −0.33): the comparison is its best operating point
+  // under the same limits.
+  CHECK(r.start.min_cavitation_margin < 0.0);
+  const Reference ref = rm1_reference(rm1, s);
   const double omega = r.best.tsr * 2.0 / best.disc_radius();
   const RotorPerformance p = solve(best, s.env, {2.0, omega, r.best.pitch}, s.model);
   const OperatingPoint fast{3.0, r.best.tsr * 3.0 / best.disc_radius(), r.best.pitch};
   const double margin = min_cavitation_margin(best, s.env, fast, solve_elements(best, s.env.fluid, fast, s.model), 0.0, 1.0);
-  INFO("RM1 Cp " << start.cp << " (cavitation-free at TSR " << start.tsr << ") -> " << p.cp << " at TSR " << r.best.tsr << ", pitch " << r.best.pitch / deg << " deg; Ct "
-                 << p.ct << ", cavitation margin at 3 m/s " << margin << "; " << r.evaluations << " evaluations, "
-                 << r.stop_reason << "; start margin " << r.start.min_cavitation_margin << " violation "
-                 << r.start.max_violation() << "; active " << r.active_constraints.size());
+  INFO("RM1 Cp " << ref.cp << " (under the limits at TSR " << ref.tsr << ", pitch " << ref.pitch / deg << " deg) -> " << p.cp
+                 << " at TSR " << r.best.tsr << ", pitch " << r.best.pitch / deg << " deg; Ct " << p.ct
+                 << ", cavitation margin at 3 m/s " << margin << "; " << r.evaluations << " evaluations, " << r.stop_reason);
   CHECK(r.feasible);
-  CHECK(p.cp > start.cp);
+  CHECK(p.cp > ref.cp * 1.02);  // 0.4458 against 0.4346 (the study's README)
   CHECK(p.cp == Approx(r.best.cp).epsilon(1e-9));  // the written blade is the one evaluated
   CHECK(p.ct <= 0.85 + 1e-6);
   CHECK(margin >= -1e-6);
   for (std::size_t k = 1; k < r.best_blade.stations.size(); ++k)
     CHECK(r.best_blade.stations[k].twist <= r.best_blade.stations[k - 1].twist + 1e-9);
+}
+
+TEST_CASE("without the cavitation limit the RM1 study beats RM1's unconstrained peak", "[optimize][rm1]") {
+  const io::BladeFile rm1 = test::shipped("rm1");
+  const Study s = rm1_study(rm1, false);
+  const OptimizeResult r = optimize(s);
+  const Reference ref = rm1_reference(rm1, s);
+  INFO("RM1 peak Cp " << ref.cp << " at TSR " << ref.tsr << ", pitch " << ref.pitch / deg << " deg -> " << r.best.cp
+                      << " at TSR " << r.best.tsr << "; " << r.evaluations << " evaluations, " << r.stop_reason);
+  CHECK(ref.cp == Approx(0.4502).margin(5e-4));  // rm1-yaw/ and curve: 0.4502 at TSR 7.06
+  CHECK(r.feasible);
+  CHECK(r.best.cp > ref.cp * 1.01);  // 0.4576 (the study's README)
+  CHECK(r.best.ct <= 0.85 + 1e-6);
 }
 
 TEST_CASE("the same study gives the same result on 1 and 2 threads", "[optimize][threads]") {
