@@ -5,13 +5,17 @@
 #include "cli_common.hpp"
 #include "hydrobem/core/error.hpp"
 
+namespace hydrobem::cli {
+Command add_waves(CLI::App& root);  // cmd_waves.cpp
+}  // namespace hydrobem::cli
+
 int main(int argc, char** argv) {
   using namespace hydrobem;
   CLI::App app{"hydrobem: Blade Element Momentum performance of marine hydrokinetic turbine rotors"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydrobem 0.1.0");
   const cli::Command commands[] = {cli::add_curve(app), cli::add_loads(app), cli::add_power_curve(app), cli::add_import(app),
-                                    cli::add_polar(app), cli::add_simulate(app), cli::add_design(app), cli::add_export(app),
+                                    cli::add_polar(app), cli::add_simulate(app), cli::add_waves(app), cli::add_design(app), cli::add_export(app),
                                     cli::add_optimize(app)};
   try {
     app.parse(argc, argv);

@@ -662,3 +662,331 @@ TEST_CASE("profile spec: the --shear forms", "[io][profile_spec]") {
   CHECK_THAT(parse_profile_spec("table:").problem, Contains("expected uniform, power:ALPHA"));
   CHECK_THAT(parse_profile_spec("log:").problem, Contains("expected a number after 'log:' (got 'log:')"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// The waves block (issue 9; model.md §8)
+
+namespace {
+
+// minimal() with a waves block.
+json with_waves(const json& waves) { return with("/waves", waves); }
+
+const json jonswap_block = {{"spectrum", "jonswap"}, {"hs_m", 2.0}, {"tp_s", 7.0}};
+
+// Reads a case that must load and returns its waves (which must be there).
+hydrobem::WaveSettings waves_of(const std::string& name, const json& c, const fs::path& dir = {}) {
+  const fs::path d = dir.empty() ? case_dir(name) : dir;
+  write_text(d / "case.json", c.dump(2));
+  const hydrobem::SimulationCase s = hydrobem::io::read_simulation_case((d / "case.json").string());
+  REQUIRE(s.waves);
+  return *s.waves;
+}
+
+}  // namespace
+
+TEST_CASE("simulation case: a case without waves has none", "[io][simulation_case][waves]") {
+  const fs::path dir = case_dir("waves-none");
+  write_text(dir / "case.json", minimal().dump());
+  CHECK_FALSE(hydrobem::io::read_simulation_case((dir / "case.json").string()).waves);
+}
+
+TEST_CASE("simulation case: a JONSWAP block takes WaveSettings' defaults", "[io][simulation_case][waves]") {
+  const hydrobem::WaveSettings s = waves_of("waves-defaults", with_waves(jonswap_block));
+  const hydrobem::WaveSettings d;
+  CHECK(s.spectrum == hydrobem::SpectrumKind::jonswap);
+  CHECK(s.height == 2.0);
+  CHECK(s.period == 7.0);
+  CHECK(s.gamma == d.gamma);
+  CHECK(s.direction == 0.0);
+  CHECK(s.directions == 1);
+  CHECK(s.spreading_exponent == d.spreading_exponent);
+  CHECK(s.frequencies == d.frequencies);
+  CHECK_FALSE(s.frequency_range);
+  CHECK(s.spacing == hydrobem::FrequencySpacing::uniform);
+  CHECK(s.frequency_jitter == d.frequency_jitter);
+  CHECK(s.seed == d.seed);
+  CHECK_FALSE(s.doppler);
+  CHECK(s.sampling == hydrobem::WaveSampling::distributed);
+  CHECK(s.table_omega.empty());
+}
+
+TEST_CASE("simulation case: every waves key maps to WaveSettings, degrees to radians", "[io][simulation_case][waves]") {
+  const json w = json::parse(R"({"spectrum": "jonswap", "hs_m": 2.5, "tp_s": 9, "gamma": 2.0, "direction_deg": 30,
+    "directions": 10, "spreading_exponent": 24, "frequencies": 120, "frequency_range_rad_s": [0.3, 3.5],
+    "discretisation": "equal-energy", "frequency_jitter": false, "seed": 42, "doppler": true, "sampling": "hub"})");
+  const hydrobem::WaveSettings s = waves_of("waves-full", with_waves(w));
+  CHECK(s.spectrum == hydrobem::SpectrumKind::jonswap);
+  CHECK(s.height == 2.5);
+  CHECK(s.period == 9.0);
+  CHECK(s.gamma == 2.0);
+  CHECK(s.direction == Approx(30.0 * deg_to_rad).epsilon(1e-14));
+  CHECK(s.directions == 10);
+  CHECK(s.spreading_exponent == 24.0);
+  CHECK(s.frequencies == 120);
+  REQUIRE(s.frequency_range);
+  CHECK((*s.frequency_range)[0] == 0.3);
+  CHECK((*s.frequency_range)[1] == 3.5);
+  CHECK(s.spacing == hydrobem::FrequencySpacing::equal_energy);
+  CHECK_FALSE(s.frequency_jitter);
+  CHECK(s.seed == 42u);
+  CHECK(s.doppler);
+  CHECK(s.sampling == hydrobem::WaveSampling::hub);
+}
+
+TEST_CASE("simulation case: regular and Pierson-Moskowitz waves", "[io][simulation_case][waves]") {
+  SECTION("regular: height_m and period_s are H and T, one component, sampled at the hub or distributed") {
+    const hydrobem::WaveSettings s =
+        waves_of("waves-regular", with_waves({{"spectrum", "regular"}, {"height_m", 1.5}, {"period_s", 8}, {"direction_deg", -45},
+                                              {"directions", 1}, {"sampling", "distributed"}}));
+    CHECK(s.spectrum == hydrobem::SpectrumKind::regular);
+    CHECK(s.height == 1.5);
+    CHECK(s.period == 8.0);
+    CHECK(s.frequencies == 1);
+    CHECK(s.directions == 1);
+    CHECK(s.direction == Approx(-45.0 * deg_to_rad).epsilon(1e-14));
+    CHECK(s.sampling == hydrobem::WaveSampling::distributed);
+  }
+  SECTION("pierson-moskowitz: JONSWAP with gamma 1") {
+    const hydrobem::WaveSettings s = waves_of("waves-pm", with_waves({{"spectrum", "pierson-moskowitz"}, {"hs_m", 3}, {"tp_s", 10}}));
+    CHECK(s.spectrum == hydrobem::SpectrumKind::pierson_moskowitz);
+    CHECK(s.height == 3.0);
+    CHECK(s.period == 10.0);
+    CHECK(s.gamma == 1.0);
+  }
+  SECTION("a spread sea") {
+    const hydrobem::WaveSettings s =
+        waves_of("waves-spread", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"directions", 5}, {"spreading_exponent", 8}}));
+    CHECK(s.directions == 5);
+    CHECK(s.spreading_exponent == 8.0);
+  }
+}
+
+TEST_CASE("simulation case: a spectrum table is read relative to the case file", "[io][simulation_case][waves]") {
+  const fs::path dir = case_dir("waves-table");
+  fs::create_directories(dir / "sea");
+  write_text(dir / "sea" / "S.csv", "Omega_rad_s,Density_M2S\n0.4,0\n0.9,1.25\n1.2,0.5\r\n\n2.0,0\n");
+  const hydrobem::WaveSettings s = waves_of("", with_waves({{"spectrum", {{"table", "sea/S.csv"}}}, {"frequencies", 60}}), dir);
+  CHECK(s.spectrum == hydrobem::SpectrumKind::table);
+  CHECK(s.table_omega == std::vector<double>{0.4, 0.9, 1.2, 2.0});
+  CHECK(s.table_density == std::vector<double>{0.0, 1.25, 0.5, 0.0});
+  CHECK(s.frequencies == 60);
+}
+
+// A problem of the named table (not of the case file) at `where` whose message contains `part`, as printed.
+#define CHECK_TABLE_PROBLEM(table, o, at, part)                                                                   \
+  do {                                                                                                            \
+    INFO("problems:\n" << problem_list(o));                                                                       \
+    REQUIRE((o).threw);                                                                                           \
+    CHECK_THAT((o).what, Contains((table).string() + ": " + (at) + ": " + (part)));                               \
+    bool found_ = false;                                                                                          \
+    for (const auto& p_ : (o).problems)                                                                            \
+      found_ = found_ || (p_.file == (table).string() && p_.where == (at) && p_.message.find(part) != std::string::npos); \
+    CHECK(found_);                                                                                                \
+  } while (0)
+
+TEST_CASE("simulation case: spectrum table faults name the table and the line", "[io][simulation_case][waves]") {
+  const auto load_table = [](const std::string& name, const std::string& text) {
+    const fs::path dir = case_dir(name);
+    write_text(dir / "S.csv", text);
+    const auto [path, o] = load_in(dir, with_waves({{"spectrum", {{"table", "S.csv"}}}}));
+    return std::pair{dir / "S.csv", o};
+  };
+  SECTION("a wrong header") {
+    const auto [table, o] = load_table("table-header", "omega,S\n0.5,1\n1,2\n");
+    CHECK_TABLE_PROBLEM(table, o, "line 1", "the header must be omega_rad_s,density_m2s");
+  }
+  SECTION("an extra column") {
+    const auto [table, o] = load_table("table-columns", "omega_rad_s,density_m2s,phase\n0.5,1,0\n1,2,0\n");
+    CHECK_TABLE_PROBLEM(table, o, "line 1", "the header must be omega_rad_s,density_m2s");
+  }
+  SECTION("an empty file") {
+    const auto [table, o] = load_table("table-empty", "\n\n");
+    CHECK_TABLE_PROBLEM(table, o, "line 1", "empty file");
+  }
+  SECTION("one row") {
+    const auto [table, o] = load_table("table-one-row", "omega_rad_s,density_m2s\n0.5,1\n");
+    CHECK_TABLE_PROBLEM(table, o, "line 2", "at least 2 rows");
+  }
+  SECTION("every row fault at once, each at its line") {
+    const auto [table, o] =
+        load_table("table-rows", "omega_rad_s,density_m2s\n0.5,1\n0.5,2\n0.8,-1\nx,1\n0,1\n1.0\n1.5,inf\n200,1\n2,2e6\n");
+    CHECK_TABLE_PROBLEM(table, o, "line 3", "omega_rad_s must be strictly increasing (got 0.5 after 0.5)");
+    CHECK_TABLE_PROBLEM(table, o, "line 4", "density_m2s must be >= 0 (got -1)");
+    CHECK_TABLE_PROBLEM(table, o, "line 5", "omega_rad_s must be a finite number (got 'x')");
+    CHECK_TABLE_PROBLEM(table, o, "line 6", "omega_rad_s must be > 0 (got 0)");
+    CHECK_TABLE_PROBLEM(table, o, "line 7", "expected two comma-separated numbers");
+    CHECK_TABLE_PROBLEM(table, o, "line 8", "density_m2s must be a finite number (got 'inf')");
+    CHECK_TABLE_PROBLEM(table, o, "line 9", "omega_rad_s must be <= 100 (got 200)");
+    CHECK_TABLE_PROBLEM(table, o, "line 10", "density_m2s must be <= 1000000 (got 2000000)");
+    CHECK(o.problems.size() == 8);
+  }
+  SECTION("a missing table") {
+    const auto [path, o] = load("table-missing", with_waves({{"spectrum", {{"table", "no-such.csv"}}}}));
+    CHECK_PROBLEM(path, o, "/waves/spectrum/table", "no such spectrum table");
+  }
+  SECTION("a table object without its file, or with another key") {
+    const auto [path, o] = load("table-keys", with_waves({{"spectrum", {{"file", "S.csv"}}}}));
+    CHECK_PROBLEM(path, o, "/waves/spectrum/table", "is required");
+    CHECK_PROBLEM(path, o, "/waves/spectrum/file", "unknown key");
+  }
+}
+
+TEST_CASE("simulation case: waves keys that do not belong together, or are missing", "[io][simulation_case][waves]") {
+  struct Bad {
+    const char* name;
+    json block;
+    const char* where;
+    const char* part;
+  };
+  const json table = {{"table", "S.csv"}};
+  const std::vector<Bad> bad = {
+      {"no spectrum", {{"hs_m", 2}, {"tp_s", 7}}, "/waves/spectrum", "is required"},
+      {"unknown spectrum", {{"spectrum", "bretschneider"}, {"hs_m", 2}, {"tp_s", 7}}, "/waves/spectrum",
+       R"(must be "jonswap", "pierson-moskowitz", "regular" or {"table": "FILE.csv"} (got "bretschneider"))"},
+      {"spectrum a number", {{"spectrum", 3}}, "/waves/spectrum", "(got number)"},
+      {"hs_m with regular", {{"spectrum", "regular"}, {"hs_m", 1}, {"height_m", 1}, {"period_s", 8}}, "/waves/hs_m",
+       "a regular wave takes height_m"},
+      {"tp_s with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"tp_s", 8}, {"period_s", 8}}, "/waves/tp_s",
+       "a regular wave takes period_s"},
+      {"regular without height", {{"spectrum", "regular"}, {"period_s", 8}}, "/waves/height_m", "is required for a regular wave"},
+      {"regular without period", {{"spectrum", "regular"}, {"height_m", 1}}, "/waves/period_s", "is required for a regular wave"},
+      {"height_m with jonswap", {{"spectrum", "jonswap"}, {"height_m", 2}, {"hs_m", 2}, {"tp_s", 7}}, "/waves/height_m",
+       "a spectrum takes hs_m"},
+      {"period_s with pierson-moskowitz", {{"spectrum", "pierson-moskowitz"}, {"hs_m", 2}, {"tp_s", 7}, {"period_s", 7}},
+       "/waves/period_s", "a spectrum takes tp_s"},
+      {"jonswap without hs_m", {{"spectrum", "jonswap"}, {"tp_s", 7}}, "/waves/hs_m", "is required for a JONSWAP spectrum"},
+      {"pierson-moskowitz without tp_s", {{"spectrum", "pierson-moskowitz"}, {"hs_m", 2}}, "/waves/tp_s",
+       "is required for a Pierson-Moskowitz spectrum"},
+      {"gamma with pierson-moskowitz", {{"spectrum", "pierson-moskowitz"}, {"hs_m", 2}, {"tp_s", 7}, {"gamma", 3.3}}, "/waves/gamma",
+       "JONSWAP with gamma 1"},
+      {"gamma with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"gamma", 3.3}}, "/waves/gamma",
+       "not for a regular wave"},
+      {"hs_m with a table", {{"spectrum", table}, {"hs_m", 2}}, "/waves/hs_m", "must not be given with a spectrum table"},
+      {"period_s with a table", {{"spectrum", table}, {"period_s", 7}}, "/waves/period_s", "must not be given with a spectrum table"},
+      {"gamma with a table", {{"spectrum", table}, {"gamma", 2}}, "/waves/gamma", "must not be given with a spectrum table"},
+      {"spreading without directions", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"spreading_exponent", 24}},
+       "/waves/spreading_exponent", "has no effect with directions 1 (long-crested"},
+      {"spreading with directions 1", {{"spectrum", table}, {"directions", 1}, {"spreading_exponent", 24}},
+       "/waves/spreading_exponent", "long-crested"},
+      {"frequencies with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"frequencies", 10}},
+       "/waves/frequencies", "must not be given with a regular wave"},
+      {"frequency range with regular",
+       {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"frequency_range_rad_s", {0.5, 2}}},
+       "/waves/frequency_range_rad_s", "must not be given with a regular wave"},
+      {"discretisation with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"discretisation", "uniform"}},
+       "/waves/discretisation", "must not be given with a regular wave"},
+      {"jitter with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"frequency_jitter", false}},
+       "/waves/frequency_jitter", "must not be given with a regular wave"},
+      {"directions with regular", {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"directions", 4}},
+       "/waves/directions", "must be 1 for a regular wave (long-crested; got 4)"},
+      {"spreading with regular",
+       {{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 8}, {"spreading_exponent", 2}}, "/waves/spreading_exponent",
+       "must not be given with a regular wave"},
+      {"unknown key", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"hs", 2}}, "/waves/hs", "unknown key"},
+      {"a string height", {{"spectrum", "jonswap"}, {"hs_m", "2"}, {"tp_s", 7}}, "/waves/hs_m", "must be a number (got string)"},
+      {"fractional directions", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"directions", 2.5}}, "/waves/directions",
+       "must be an integer"},
+      {"a frequency range of three", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"frequency_range_rad_s", {0.5, 1, 2}}},
+       "/waves/frequency_range_rad_s", "must be [lo, hi] in rad/s"},
+      {"a frequency range with a string", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"frequency_range_rad_s", {0.5, "2"}}},
+       "/waves/frequency_range_rad_s/1", "must be a number"},
+      {"unknown discretisation", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"discretisation", "cosine"}},
+       "/waves/discretisation", R"(must be "uniform" or "equal-energy" (got "cosine"))"},
+      {"unknown sampling", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"sampling", "rotor"}}, "/waves/sampling",
+       R"(must be "distributed" or "hub" (got "rotor"))"},
+      {"doppler as a string", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"doppler", "yes"}}, "/waves/doppler",
+       "must be true or false"},
+      {"a negative seed", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"seed", -1}}, "/waves/seed", "must be >= 0 (got -1)"},
+      {"a direction beyond a turn", {{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"direction_deg", 400}}, "/waves/direction_deg",
+       "must be <= 360 (got 400)"},
+      {"waves not an object", "jonswap", "/waves", "must be an object"},
+  };
+  for (const auto& b : bad) {
+    DYNAMIC_SECTION(b.name) {
+      const fs::path dir = case_dir(std::string("waves-bad-") + b.name);
+      write_text(dir / "S.csv", "omega_rad_s,density_m2s\n0.5,0\n0.9,2\n2,0\n");
+      const auto [path, o] = load_in(dir, with_waves(b.block));
+      CHECK_PROBLEM(path, o, b.where, b.part);
+    }
+  }
+}
+
+TEST_CASE("simulation case: waves need the hub depth", "[io][simulation_case][waves]") {
+  const fs::path dir = case_dir("waves-no-hub");
+  json blade = hydrobem::test::shipped_blade_json("rm1.json");
+  blade["rotor"].erase("hub_depth_m");
+  write_text(dir / "deep-blade.json", blade.dump(2));
+  json c = with_waves(jonswap_block);
+  c["blade"] = "deep-blade.json";
+  SECTION("neither the blade file nor the case gives it") {
+    const auto [path, o] = load_in(dir, c);
+    CHECK_PROBLEM(path, o, "/waves", "needs the hub depth below the mean free surface (hub_depth_m in the case or the blade file)");
+    CHECK(o.problems.size() == 1);
+  }
+  SECTION("the case gives it") {
+    c["hub_depth_m"] = 18;
+    const auto [path, o] = load_in(dir, c);
+    INFO(problem_list(o));
+    CHECK_FALSE(o.threw);
+  }
+  SECTION("no waves, no need") {
+    c.erase("waves");
+    const auto [path, o] = load_in(dir, c);
+    CHECK_FALSE(o.threw);
+  }
+}
+
+// wave_problems() judges the values of a sound block; its fields are reported at the case's pointers.
+TEST_CASE("simulation case: the values of a sound waves block, at their pointers", "[io][simulation_case][waves]") {
+  SECTION("hs_m beyond its range") {
+    const auto [path, o] = load("waves-hs-range", with_waves({{"spectrum", "jonswap"}, {"hs_m", 40}, {"tp_s", 7}}));
+    CHECK_PROBLEM(path, o, "/waves/hs_m", "(got 40)");
+    CHECK(o.problems.size() == 1);
+  }
+  SECTION("a regular wave's period of 0") {
+    const auto [path, o] = load("waves-period-zero", with_waves({{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 0}}));
+    CHECK_PROBLEM(path, o, "/waves/period_s", "(got 0)");
+  }
+  SECTION("gamma below 1") {
+    const auto [path, o] = load("waves-gamma", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"gamma", 0.5}}));
+    CHECK_PROBLEM(path, o, "/waves/gamma", "(got 0.5)");
+  }
+  SECTION("no directions") {
+    const auto [path, o] = load("waves-directions", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"directions", 0}}));
+    CHECK_PROBLEM(path, o, "/waves/directions", "(got 0)");
+  }
+  SECTION("a reversed frequency range") {
+    const auto [path, o] =
+        load("waves-range", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"frequency_range_rad_s", {3, 1}}}));
+    CHECK_PROBLEM(path, o, "/waves/frequency_range_rad_s", "(got [3, 1])");
+  }
+  SECTION("a table holding no energy") {
+    const fs::path dir = case_dir("waves-table-zero");
+    write_text(dir / "S.csv", "omega_rad_s,density_m2s\n0.5,0\n1,0\n");
+    const auto [path, o] = load_in(dir, with_waves({{"spectrum", {{"table", "S.csv"}}}}));
+    CHECK_PROBLEM(path, o, "/waves/spectrum/table", "zero");
+  }
+  SECTION("waves the current blocks, with Doppler on") {
+    const json w = {{"spectrum", "regular"}, {"height_m", 0.2}, {"period_s", 3}, {"direction_deg", 180}, {"doppler", true}};
+    const auto [path, o] = load("waves-blocked", with_waves(w));
+    CHECK_PROBLEM(path, o, "/waves/doppler", "blocks");
+    json off = w;
+    off["doppler"] = false;
+    const auto [path_off, o_off] = load("waves-not-blocked", with_waves(off));
+    INFO(problem_list(o_off));
+    CHECK_FALSE(o_off.threw);
+  }
+  SECTION("values wait until the block is sound") {
+    const auto [path, o] =
+        load("waves-unsound", with_waves({{"spectrum", "pierson-moskowitz"}, {"hs_m", 40}, {"tp_s", 7}, {"gamma", 2}}));
+    CHECK_PROBLEM(path, o, "/waves/gamma", "JONSWAP with gamma 1");
+    CHECK(o.problems.size() == 1);
+  }
+  SECTION("waves problems come with the case's others") {
+    json c = with_waves({{"spectrum", "jonswap"}, {"hs_m", 40}, {"tp_s", 7}});
+    c["yaw_deg"] = 95;
+    const auto [path, o] = load("waves-with-others", c);
+    CHECK_PROBLEM(path, o, "/waves/hs_m", "(got 40)");
+    CHECK_PROBLEM(path, o, "/yaw_deg", "must be <= 89");
+  }
+}

@@ -15,6 +15,7 @@
 #include "hydrobem/io/motion_table.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
+#include "hydrobem/io/spectrum_table.hpp"
 
 namespace hydrobem::io {
 
@@ -287,6 +288,142 @@ void read_shear(const std::string& spec_text, const fs::path& dir, const std::op
     for (const auto& why : profile_problems(profile, *site)) p.add("/shear", why);
 }
 
+// "waves" (model.md §8): the settings, and whether the block is structurally sound (types, keys that belong
+// together, required keys, the table read), so that wave_problems() may judge its values.
+struct WavesBlock {
+  WaveSettings settings;
+  bool sound = false;
+};
+
+constexpr const char* spectrum_forms = R"("jonswap", "pierson-moskowitz", "regular" or {"table": "FILE.csv"})";
+
+WavesBlock read_waves(const json& j, const fs::path& dir, Problems& p) {
+  WavesBlock b;
+  WaveSettings& s = b.settings;
+  const std::size_t before = p.list().size();
+  JsonObject o(j, "/waves", p);
+  if (!o.valid()) return b;
+  const auto has = [&](const char* key) { return j.contains(key); };
+
+  std::optional<SpectrumKind> kind;
+  if (const json* m = o.member("spectrum", true)) {
+    const std::string where = o.at("spectrum");
+    if (m->is_string()) {
+      const std::string name = m->get<std::string>();
+      if (name == "jonswap") kind = SpectrumKind::jonswap;
+      else if (name == "pierson-moskowitz") kind = SpectrumKind::pierson_moskowitz;
+      else if (name == "regular") kind = SpectrumKind::regular;
+      else p.add(where, std::string("must be ") + spectrum_forms + " (got \"" + name + "\")");
+    } else if (m->is_object()) {
+      JsonObject t(*m, where, p);
+      const auto file = t.string("table", true);
+      t.reject_unknown();
+      if (file)
+        if (const auto table = referenced(dir / *file, t.at("table"), "spectrum table", p, read_spectrum_table)) {
+          kind = SpectrumKind::table;
+          s.table_omega = table->omega;
+          s.table_density = table->density;
+        }
+    } else {
+      p.add(where, std::string("must be ") + spectrum_forms + " (got " + m->type_name() + ")");
+    }
+  }
+  const auto hs = o.number("hs_m", false), height = o.number("height_m", false);
+  const auto tp = o.number("tp_s", false), period = o.number("period_s", false);
+  const auto gamma = o.number("gamma", false);
+  const auto direction = ranged(o, "direction_deg", false, {-360.0, 360.0});
+  const auto directions = o.integer("directions", false);
+  const auto spreading_n = o.number("spreading_exponent", false);
+  const auto frequencies = o.integer("frequencies", false);
+  std::optional<std::array<double, 2>> range;
+  if (const json* r = o.member("frequency_range_rad_s", false)) {
+    const std::string where = o.at("frequency_range_rad_s");
+    if (!r->is_array() || r->size() != 2) {
+      p.add(where, "must be [lo, hi] in rad/s (got " + r->dump() + ")");
+    } else {
+      const auto lo = json_number((*r)[0], where + "/0", p), hi = json_number((*r)[1], where + "/1", p);
+      if (lo && hi) range = std::array{*lo, *hi};
+    }
+  }
+  const auto spacing = choice<FrequencySpacing>(o, "discretisation", false,
+                                                {{"uniform", FrequencySpacing::uniform}, {"equal-energy", FrequencySpacing::equal_energy}});
+  const auto jitter = o.boolean("frequency_jitter", false);
+  const auto seed = ranged_integer(o, "seed", non_negative);
+  const auto doppler = o.boolean("doppler", false);
+  const auto sampling = choice<WaveSampling>(o, "sampling", false, {{"distributed", WaveSampling::distributed}, {"hub", WaveSampling::hub}});
+  o.reject_unknown();
+
+  // Keys that do not belong with the spectrum, and the ones it needs.
+  const auto refuse = [&](const char* key, const std::string& why) {
+    if (has(key)) p.add(o.at(key), why);
+  };
+  const auto need = [&](const char* key, const std::string& what) {
+    if (!has(key)) p.add(o.at(key), "is required " + what);
+  };
+  if (kind == SpectrumKind::regular) {
+    refuse("hs_m", "is a spectrum's significant height: a regular wave takes height_m (H, crest to trough)");
+    refuse("tp_s", "is a spectrum's peak period: a regular wave takes period_s (T)");
+    need("height_m", "for a regular wave (H, crest to trough, m)");
+    need("period_s", "for a regular wave (T, s)");
+    refuse("gamma", "is JONSWAP's peak enhancement: not for a regular wave");
+    for (const char* key : {"frequencies", "frequency_range_rad_s", "discretisation", "frequency_jitter"})
+      refuse(key, "must not be given with a regular wave (one component, at period_s)");
+    refuse("spreading_exponent", "must not be given with a regular wave (long-crested: one direction)");
+    if (directions && *directions > 1)
+      p.add(o.at("directions"), "must be 1 for a regular wave (long-crested; got " + std::to_string(*directions) + ")");
+  } else if (kind == SpectrumKind::jonswap || kind == SpectrumKind::pierson_moskowitz) {
+    const std::string name = kind == SpectrumKind::jonswap ? "a JONSWAP spectrum" : "a Pierson-Moskowitz spectrum";
+    refuse("height_m", "is a regular wave's height: a spectrum takes hs_m (the significant height 4 sqrt(m0))");
+    refuse("period_s", "is a regular wave's period: a spectrum takes tp_s (the peak period)");
+    need("hs_m", "for " + name + " (the significant height Hs, m)");
+    need("tp_s", "for " + name + " (the peak period Tp, s)");
+    if (kind == SpectrumKind::pierson_moskowitz)
+      refuse("gamma", "is JONSWAP's peak enhancement: not for \"pierson-moskowitz\" (JONSWAP with gamma 1)");
+  } else if (kind == SpectrumKind::table) {
+    for (const char* key : {"hs_m", "tp_s", "height_m", "period_s", "gamma"})
+      refuse(key, "must not be given with a spectrum table (the table is used as given: its own Hs and Tp)");
+  }
+  if (kind && kind != SpectrumKind::regular && has("spreading_exponent") && directions.value_or(1) == 1)
+    p.add(o.at("spreading_exponent"), "has no effect with directions 1 (long-crested waves): give directions > 1 for a spread sea");
+
+  b.sound = kind.has_value() && p.list().size() == before;
+  if (kind) s.spectrum = *kind;
+  if (s.spectrum == SpectrumKind::regular) {
+    s.height = height.value_or(0.0);
+    s.period = period.value_or(0.0);
+    s.frequencies = 1;
+  } else if (s.spectrum != SpectrumKind::table) {
+    s.height = hs.value_or(0.0);
+    s.period = tp.value_or(0.0);
+  }
+  if (s.spectrum == SpectrumKind::jonswap && gamma) s.gamma = *gamma;
+  if (s.spectrum == SpectrumKind::pierson_moskowitz) s.gamma = 1.0;
+  s.direction = direction.value_or(0.0) * deg;
+  if (directions) s.directions = *directions;
+  if (spreading_n) s.spreading_exponent = *spreading_n;
+  if (frequencies) s.frequencies = *frequencies;
+  s.frequency_range = range;
+  if (spacing) s.spacing = *spacing;
+  if (jitter) s.frequency_jitter = *jitter;
+  if (seed) s.seed = static_cast<unsigned>(*seed);
+  if (doppler) s.doppler = *doppler;
+  if (sampling) s.sampling = *sampling;
+  return b;
+}
+
+// The case file's pointer of a wave_problems() field: the table under /waves/spectrum, the height and period
+// under the keys their spectrum takes.
+std::string wave_pointer(const std::string& field, const WaveSettings& s) {
+  if (field.empty() || field == "waves" || field == "/waves") return "/waves";
+  if (field.rfind("/waves/", 0) == 0) return field;
+  std::string f = field.front() == '/' ? field.substr(1) : field;
+  if (f.rfind("table", 0) == 0) return "/waves/spectrum/" + f;
+  const bool regular = s.spectrum == SpectrumKind::regular;
+  if (f == "hs_m" || f == "height_m") f = regular ? "height_m" : "hs_m";
+  else if (f == "tp_s" || f == "period_s") f = regular ? "period_s" : "tp_s";
+  return "/waves/" + f;
+}
+
 }  // namespace
 
 SimulationCase read_simulation_case(const std::string& path) {
@@ -302,6 +439,12 @@ SimulationCase read_simulation_case(const std::string& path) {
   if (const auto file = root.string("blade", true)) blade = referenced(dir / *file, "/blade", "blade file", p, read_blade_file);
   if (blade) c.env = {blade->fluid, blade->site, {}};
   read_site(root, c.env.site, blade.has_value());
+  std::optional<WavesBlock> waves;
+  if (const json* w = root.member("waves", false)) {
+    waves = read_waves(*w, dir, p);
+    if (blade && !c.env.site.hub_depth && !j.contains("hub_depth_m"))
+      p.add("/waves", "needs the hub depth below the mean free surface (hub_depth_m in the case or the blade file)");
+  }
   if (const auto s = root.string("shear", false))
     read_shear(*s, dir, blade ? std::optional(c.env.site) : std::nullopt, c.env.profile, p);
 
@@ -337,13 +480,25 @@ SimulationCase read_simulation_case(const std::string& path) {
   }
 
   if (const auto s = read_schedule(root, pitch_channel, false)) c.pitch = *s;
-  if (const auto s = read_schedule(root, current_channel, true)) c.current_speed = *s;
+  const auto current = read_schedule(root, current_channel, true);
+  if (current) c.current_speed = *current;
   if (const auto s = read_schedule(root, yaw_channel, false)) c.yaw = *s;
   if (blade) c.tilt = Schedule::constant(blade->blade.tilt);
   if (const auto s = read_schedule(root, tilt_channel, false)) c.tilt = *s;
 
   if (const json* m = root.member("body_motion", false)) c.body_motion = read_body_motion(*m, dir, p);
   if (const json* s = root.member("summary", false)) read_summary(*s, duration, c, p);
+  if (waves) {
+    c.waves = waves->settings;
+    // The values, once the block is sound: against the site's water depth (else deep water) and the current
+    // at t = 0 (for Doppler; unknown when its schedule is faulty, then Doppler's check waits for the fix).
+    if (waves->sound) {
+      WaveSettings s = waves->settings;
+      if (!current) s.doppler = false;
+      for (const Problem& w : wave_problems(s, c.env.site.water_depth.value_or(inf), current ? current->at(0.0) : 0.0))
+        p.add(wave_pointer(w.where, s), w.message);
+    }
+  }
   root.reject_unknown();
   p.throw_if_any(path);
 
