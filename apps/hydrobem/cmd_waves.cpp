@@ -96,8 +96,10 @@ int run(const WavesArgs& a) {
   const std::string which = a.step ? "--step" : "--duration";
   if (!(ratio >= 1.0 - 1e-9))
     bad(which, "the step must not exceed the duration (got step " + message_number(step) + " s, duration " + message_number(duration) + " s)");
-  if (ratio * static_cast<double>(points.size()) > 1e8)
-    bad(which, "at most 1e8 rows (got " + message_number(ratio) + " time steps x " + std::to_string(points.size()) + " points)");
+  // Each point's elevation record is kept for its realised Hs and Tp: 1e7 rows hold 80 MB.
+  if (ratio * static_cast<double>(points.size()) > 1e7)
+    bad(which, "at most 1e7 rows (got " + message_number(ratio) + " time steps x " + std::to_string(points.size()) +
+                   " points): give a longer --step or a shorter --duration");
   const auto steps = static_cast<long>(std::floor(ratio + 1e-9));  // rows at 0, dt, ..., steps dt <= duration
 
   const WaveField field = make_wave_field(s, water_depth, c.current_speed.at(0.0), c.env.fluid.gravity, c.env.fluid.density);

@@ -382,7 +382,8 @@ TEST_CASE("waves cli: bad options and a case without waves exit 2 naming them - 
       {"--step 0", "--step: must be > 0 s (got 0)"},
       {"--step=-0.1", "--step: must be > 0 s (got -0.1)"},
       {"--step 2 --duration 1", "--step: the step must not exceed the duration"},
-      {"--step 1e-7 --duration 100", "--step: at most 1e8 rows"},
+      {"--step 1e-7 --duration 100", "--step: at most 1e7 rows"},
+      {"--duration 1e6", "--duration: at most 1e7 rows"},
   };
   for (const auto& [options, part] : bad) {
     INFO("options: " << options);

@@ -824,6 +824,13 @@ TEST_CASE("simulation case: spectrum table faults name the table and the line", 
     const auto [path, o] = load("table-missing", with_waves({{"spectrum", {{"table", "no-such.csv"}}}}));
     CHECK_PROBLEM(path, o, "/waves/spectrum/table", "no such spectrum table");
   }
+  SECTION("a faulty table with keys that do not belong: both reported") {
+    const fs::path dir = case_dir("table-faulty-hs");
+    write_text(dir / "S.csv", "omega,S\n");
+    const auto [path, o] = load_in(dir, with_waves({{"spectrum", {{"table", "S.csv"}}}, {"hs_m", 2}}));
+    CHECK_TABLE_PROBLEM(dir / "S.csv", o, "line 1", "the header must be");
+    CHECK_PROBLEM(path, o, "/waves/hs_m", "must not be given with a spectrum table");
+  }
   SECTION("a table object without its file, or with another key") {
     const auto [path, o] = load("table-keys", with_waves({{"spectrum", {{"file", "S.csv"}}}}));
     CHECK_PROBLEM(path, o, "/waves/spectrum/table", "is required");

@@ -318,12 +318,13 @@ WavesBlock read_waves(const json& j, const fs::path& dir, Problems& p) {
       JsonObject t(*m, where, p);
       const auto file = t.string("table", true);
       t.reject_unknown();
-      if (file)
+      if (file) {
+        kind = SpectrumKind::table;  // a faulty table is reported by referenced(), and the block is not sound
         if (const auto table = referenced(dir / *file, t.at("table"), "spectrum table", p, read_spectrum_table)) {
-          kind = SpectrumKind::table;
           s.table_omega = table->omega;
           s.table_density = table->density;
         }
+      }
     } else {
       p.add(where, std::string("must be ") + spectrum_forms + " (got " + m->type_name() + ")");
     }
