@@ -14,12 +14,12 @@ hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp
                hydrobem/polar/rotational.cpp hydrobem/polar/polar_info.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
-hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp DEPS hydrobem::geometry)
+hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp hydrobem/inflow/waves.cpp DEPS hydrobem::geometry)
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
                hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
 hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unsteady/channels.cpp
-               hydrobem/unsteady/simulation.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
+               hydrobem/unsteady/simulation.cpp hydrobem/unsteady/wave_sampling.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
 hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/algorithms.cpp
                hydrobem/optimize/parametrization.cpp hydrobem/optimize/evaluate.cpp hydrobem/optimize/nlopt_adapter.cpp
                hydrobem/optimize/optimize.cpp hydrobem/optimize/transients.cpp DEPS hydrobem::control hydrobem::unsteady NLopt::nlopt)

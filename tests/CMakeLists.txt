@@ -33,12 +33,14 @@ hydrobem_test(unit_tests
   unit/test_discretisation.cpp
   unit/test_design.cpp
   unit/test_simulation_case.cpp
-  unit/test_study_file.cpp)
-hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp)
+  unit/test_study_file.cpp
+  unit/test_waves.cpp)
+hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp
+  unsteady/test_wave_sampling.cpp)
 hydrobem_test(optimize_tests optimize/test_optimize.cpp)
 target_link_libraries(optimize_tests PRIVATE OpenMP::OpenMP_CXX)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp
   regression/test_transients.cpp)
 hydrobem_test(cli_tests cli/test_elements.cpp cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp
-  cli/test_simulate_cli.cpp cli/test_design_export.cpp cli/test_optimize_cli.cpp cli/cli_run.cpp)
+  cli/test_simulate_cli.cpp cli/test_design_export.cpp cli/test_optimize_cli.cpp cli/test_waves_cli.cpp cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)

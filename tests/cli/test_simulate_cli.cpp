@@ -35,7 +35,7 @@ constexpr double pi = 3.14159265358979323846;
 const std::string series_header =
     "time_s,azimuth_deg,rpm,current_speed_mps,yaw_deg,pitch_deg,power_W,torque_Nm,thrust_N,fy_N,fz_N,tilt_moment_Nm,"
     "yaw_moment_Nm,cp,ct,mean_axial_induction,tau1_s,blade1_root_flap_Nm,blade1_root_edge_Nm,gyro_tilt_Nm,gyro_yaw_Nm,"
-    "min_cavitation_margin";
+    "min_cavitation_margin,surface_elevation_hub_m,wave_u_hub_mps,wave_w_hub_mps";  // issue 7's, then issue 9's
 
 std::string q(const std::string& s) { return "'" + s + "'"; }
 

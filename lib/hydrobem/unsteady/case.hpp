@@ -8,6 +8,7 @@
 #include "hydrobem/core/schedule.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/inflow/environment.hpp"
+#include "hydrobem/inflow/waves.hpp"
 #include "hydrobem/unsteady/body_motion.hpp"
 #include "hydrobem/unsteady/rotor_speed.hpp"
 
@@ -46,6 +47,9 @@ struct SimulationCase {
   std::optional<RotorDof> rotor_dof;
   std::optional<double> rotor_inertia;  // kg m², for the gyroscopic channel (rotor_dof's when set)
   BodyMotion body_motion;
+  // Linear waves over the disc (model.md §8): the field is built from the settings, the water depth (the
+  // site's, else deep water) and the current at t = 0 (for Doppler). Absent: current only.
+  std::optional<WaveSettings> waves;
   std::optional<std::array<double, 2>> summary_window;  // s; default the last 25 % of the run
 };
 

@@ -10,6 +10,7 @@ namespace hydrobem {
 enum class Channel {
   time, azimuth, rpm, current_speed, yaw, pitch, power, torque, thrust, fy, fz, tilt_moment, yaw_moment, cp, ct,
   mean_axial_induction, tau1, blade1_root_flap, blade1_root_edge, gyro_tilt, gyro_yaw, min_cavitation_margin,
+  surface_elevation_hub, wave_u_hub, wave_w_hub,  // at the hub's actual position, earth frame (model.md §8)
   count
 };
 constexpr std::size_t channel_count = static_cast<std::size_t>(Channel::count);

@@ -50,6 +50,15 @@ Parameters make_parameters(const SimulationCase& c) {
     p.loss.push_back(loss_geometry(section(rotor, i, 0.0), c.options));
     p.unloaded.push_back(!(loss_factor(p.loss.back(), 1.0) > 0.0));
   }
+  // Each mesh node's place in the rotor plane, for its fixed stencil on the wave grid.
+  std::vector<double> node_y, node_z;
+  for (std::size_t j = 0; j < p.azimuths; ++j)
+    for (std::size_t i = 0; i < p.radii; ++i) {
+      const double rc = rotor.elements[i].r * p.cos_cone;
+      node_y.push_back(-rc * p.sin_psi[j]);
+      node_z.push_back(rc * p.cos_psi[j]);
+    }
+  p.waves = make_wave_sampler(c, node_y, node_z);
   return p;
 }
 
@@ -66,6 +75,7 @@ Workspace make_workspace(const Parameters& p) {
   ws.blade_loads.assign(B, BladeLoads{});
   ws.blade_margin.assign(B, 0.0);
   ws.decay2.assign(p.radii, 0.0);
+  ws.waves = make_wave_levels(p.waves);
   return ws;
 }
 
@@ -106,8 +116,9 @@ struct PointFlow {
 };
 
 // Inflow at radius i in the unit frame f (model.md §7 items 1–2): the current at the point's actual
-// position minus the body's velocity there, V0' = V0 − (v + ω × x).
-PointFlow point_flow(const Parameters& p, const StepFrame& k, std::size_t i, const ElementFrame& f) {
+// position plus the waves' orbital velocity there (when given), minus the body's velocity there,
+// V0' = V0 − (v + ω × x).
+PointFlow point_flow(const Parameters& p, const StepFrame& k, std::size_t i, const ElementFrame& f, const WaveValue* wave) {
   const SimulationCase& c = *p.sim;
   const double r = c.rotor.elements[i].r, cl = p.cos_cone, sl = p.sin_cone;
   const double x[3] = {r * sl, r * cl * f.er[1], r * cl * f.er[2]};  // rotor frame, coned
@@ -117,7 +128,9 @@ PointFlow point_flow(const Parameters& p, const StepFrame& k, std::size_t i, con
   pf.height = dot(X, k.up);
   const double u = k.speed * speed_ratio(c.env.profile, c.env.site, pf.height);
   const double wx[3] = {k.w[1] * x[2] - k.w[2] * x[1], k.w[2] * x[0] - k.w[0] * x[2], k.w[0] * x[1] - k.w[1] * x[0]};
-  const double v0[3] = {u * k.d[0] - (k.vb[0] + wx[0]), u * k.d[1] - (k.vb[1] + wx[1]), u * k.d[2] - (k.vb[2] + wx[2])};
+  double v0[3] = {u * k.d[0] - (k.vb[0] + wx[0]), u * k.d[1] - (k.vb[1] + wx[1]), u * k.d[2] - (k.vb[2] + wx[2])};
+  if (wave)  // not a + 0.0 without waves: the current-only bits stay as they were
+    for (int a = 0; a < 3; ++a) v0[a] += wave->u[a];
   pf.v = local_inflow(v0, f, k.omega * r * cl);
   pf.speed = std::sqrt(dot(v0, v0));
   return pf;
@@ -152,7 +165,9 @@ bool flows_current(const Workspace& ws, const Inputs& in, double omega) {
 }
 
 void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, std::size_t i, std::size_t m, Workspace& ws) {
-  const PointFlow pf = point_flow(p, k, i, f);
+  WaveValue wave;
+  if (p.waves.active()) wave = wave_at_node(p.waves, ws.waves, m);
+  const PointFlow pf = point_flow(p, k, i, f, p.waves.active() ? &wave : nullptr);
   ws.vx0[m] = pf.v.vx;
   ws.vy0[m] = pf.v.vy;
   ws.speed[m] = p.sim->momentum == MomentumSpeed::total ? pf.speed : std::fabs(pf.v.vx);
@@ -192,7 +207,7 @@ double tau1_at(const SimulationCase& c, const StepFrame& k, double abar) {
 
 NodeInflow node_inflow(const Parameters& p, const Inputs& in, double omega, std::size_t i, std::size_t j) {
   const StepFrame k = step_frame(in, omega);
-  const PointFlow pf = point_flow(p, k, i, unit_frame(p, p.cos_psi[j], p.sin_psi[j]));
+  const PointFlow pf = point_flow(p, k, i, unit_frame(p, p.cos_psi[j], p.sin_psi[j]), nullptr);
   return {pf.v, pf.speed};
 }
 
@@ -236,10 +251,14 @@ namespace {
 template <class Column, class Then>
 void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then) {
   const StepFrame k = step_frame(in, omega);
-  const bool reuse = flows_current(ws, in, omega);
+  // With waves the inflow changes every step; their grid is brought to `in` by the same team first.
+  const bool waves = p.waves.active();
+  const bool reuse = !waves && flows_current(ws, in, omega);
+  const bool wave_update = waves && !(ws.waves.prepared && ws.waves.time == in.time);
   const long nj = static_cast<long>(p.azimuths);
 #pragma omp parallel
   {
+    if (wave_update) prepare_waves(*p.sim, p.waves, in.time, ws.waves);
 #pragma omp for schedule(static)
     for (long jl = 0; jl < nj; ++jl) {
       const std::size_t j = static_cast<std::size_t>(jl);
@@ -390,8 +409,12 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
   const double factor_psi = skew * std::cos(psi_b - psi_w);
   std::vector<ElementState>& el = ws.blade[static_cast<std::size_t>(b)];
   double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
+  const bool waves = p.waves.active();
   for (std::size_t i = 0; i < p.radii; ++i) {
-    const PointFlow pf = point_flow(p, k, i, f);
+    const double rc = rotor.elements[i].r * p.cos_cone;
+    WaveValue wave;
+    if (waves) wave = wave_at_point(p.waves, ws.waves, rc * f.er[1], rc * f.er[2]);
+    const PointFlow pf = point_flow(p, k, i, f, waves ? &wave : nullptr);
     const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
     const double factor = 1.0 + factor_psi * rotor.elements[i].r;
     const double wn = factor * (s.wn[m0] + t * (s.wn[m1] - s.wn[m0]));
@@ -408,7 +431,9 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
       margin = std::nan("");  // the polar has no cp_min (at this α)
       continue;
     }
-    const double depth = *c.env.site.hub_depth - pf.height;
+    // Linear theory (model.md §5, §8): p = p_atm + ρ g d + p_d, d the depth below the mean surface and
+    // p_d the waves' dynamic pressure; the same as the depth below the actual surface η with p_d − ρ g η.
+    const double depth = *c.env.site.hub_depth - pf.height + (waves ? wave.pressure / (fluid.density * fluid.gravity) : 0.0);
     margin = std::min(margin, cavitation_margin(cavitation_number(fluid, depth, e.inflow_speed), cp_min,
                                                 c.options.cavitation_safety_factor));
   }
@@ -438,6 +463,10 @@ void blade_loop(const Parameters& p, const Inputs& in, const State& s, double om
 }
 
 void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
+  if (p.waves.active() && !(ws.waves.prepared && ws.waves.time == in.time)) {
+#pragma omp parallel
+    prepare_waves(*p.sim, p.waves, in.time, ws.waves);
+  }
 #pragma omp parallel
   blade_loop(p, in, s, omega, s.mean_axial_induction, ws);
 }
@@ -507,6 +536,10 @@ Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Wor
   o[Channel::gyro_tilt] = still ? 0.0 : -inertia * s.omega * w[2];
   o[Channel::gyro_yaw] = still ? 0.0 : inertia * s.omega * w[1];
   o[Channel::min_cavitation_margin] = std::isinf(margin) ? std::nan("") : margin;
+  const HubWave hub = hub_wave(ws.waves);  // zeros without waves
+  o[Channel::surface_elevation_hub] = hub.elevation;
+  o[Channel::wave_u_hub] = hub.u_earth;
+  o[Channel::wave_w_hub] = hub.w_earth;
   return o;
 }
 

@@ -10,6 +10,7 @@
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/unsteady/case.hpp"
 #include "hydrobem/unsteady/channels.hpp"
+#include "hydrobem/unsteady/wave_sampling.hpp"
 
 namespace hydrobem {
 
@@ -32,6 +33,7 @@ struct Parameters {
   std::vector<double> tau2_ratio;        // τ2/τ1 per radius (model.md §7 item 5)
   std::vector<LossGeometry> loss;        // Prandtl's arguments per radius
   std::vector<char> unloaded;            // F = 0 at that radius (tip or hub with that loss on)
+  WaveSampler waves;                     // inactive without waves (model.md §8)
 };
 Parameters make_parameters(const SimulationCase& c);
 
@@ -61,6 +63,7 @@ struct Workspace {
   std::vector<BladeLoads> blade_loads;
   std::vector<double> blade_margin;
   std::vector<long> column_unconverged;
+  WaveLevels waves;                     // the wave grid's coarse levels and its values at one time
 };
 Workspace make_workspace(const Parameters& p);
 
@@ -83,7 +86,7 @@ double shaft_torque(const Parameters& p, const Inputs& in, const State& s, doubl
 Outputs outputs(const Parameters& p, const Inputs& in, const State& s, Workspace& ws);
 
 // Undisturbed inflow at node (i, j) for these inputs and rotor speed: vx, vy (blade speed included) and
-// |V0'|, with V0' = V0 − V_b (model.md §7 items 1–2). For tests and diagnostics.
+// |V0'|, with V0' = V0 − V_b (model.md §7 items 1–2), the current only (no waves). For tests and diagnostics.
 struct NodeInflow {
   LocalInflow v;
   double speed = 0.0;
