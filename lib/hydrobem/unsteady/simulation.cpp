@@ -164,9 +164,10 @@ bool flows_current(const Workspace& ws, const Inputs& in, double omega) {
          a.tilt == in.tilt && ws.flows_omega == omega;
 }
 
-void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, std::size_t i, std::size_t m, Workspace& ws) {
+void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, std::size_t i, std::size_t m, Workspace& ws,
+              const TimeWeights& tw, double t) {
   WaveValue wave;
-  if (p.waves.active()) wave = wave_at_node(p.waves, ws.waves, m);
+  if (p.waves.active()) wave = wave_at_node(p.waves, ws.waves, tw, t, m);
   const PointFlow pf = point_flow(p, k, i, f, p.waves.active() ? &wave : nullptr);
   ws.vx0[m] = pf.v.vx;
   ws.vy0[m] = pf.v.vy;
@@ -254,11 +255,12 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
   // With waves the inflow changes every step; their grid is brought to `in` by the same team first.
   const bool waves = p.waves.active();
   const bool reuse = !waves && flows_current(ws, in, omega);
-  const bool wave_update = waves && !(ws.waves.prepared && ws.waves.time == in.time);
+  const bool wave_update = waves && !waves_ready(ws.waves, in.time);
   const long nj = static_cast<long>(p.azimuths);
 #pragma omp parallel
   {
     if (wave_update) prepare_waves(*p.sim, p.waves, in.time, ws.waves);
+    const TimeWeights tw = waves ? time_weights(ws.waves.grid, in.time) : TimeWeights{};
 #pragma omp for schedule(static)
     for (long jl = 0; jl < nj; ++jl) {
       const std::size_t j = static_cast<std::size_t>(jl);
@@ -267,7 +269,7 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
       long bad = 0;
       for (std::size_t i = 0; i < p.radii; ++i) {
         const std::size_t m = j * p.radii + i;
-        if (!reuse) set_flow(p, k, f, i, m, ws);
+        if (!reuse) set_flow(p, k, f, i, m, ws, tw, in.time);
         if (!update(i, m, LocalInflow{ws.vx0[m], ws.vy0[m]}, ws.speed[m])) ++bad;
       }
       ws.column_unconverged[j] = bad;
@@ -410,10 +412,11 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
   std::vector<ElementState>& el = ws.blade[static_cast<std::size_t>(b)];
   double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
   const bool waves = p.waves.active();
+  const TimeWeights tw = waves ? time_weights(ws.waves.grid, in.time) : TimeWeights{};
   for (std::size_t i = 0; i < p.radii; ++i) {
     const double rc = rotor.elements[i].r * p.cos_cone;
     WaveValue wave;
-    if (waves) wave = wave_at_point(p.waves, ws.waves, rc * f.er[1], rc * f.er[2]);
+    if (waves) wave = wave_at_point(p.waves, ws.waves, tw, in.time, rc * f.er[1], rc * f.er[2]);
     const PointFlow pf = point_flow(p, k, i, f, waves ? &wave : nullptr);
     const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
     const double factor = 1.0 + factor_psi * rotor.elements[i].r;
@@ -463,7 +466,7 @@ void blade_loop(const Parameters& p, const Inputs& in, const State& s, double om
 }
 
 void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
-  if (p.waves.active() && !(ws.waves.prepared && ws.waves.time == in.time)) {
+  if (p.waves.active() && !waves_ready(ws.waves, in.time)) {
 #pragma omp parallel
     prepare_waves(*p.sim, p.waves, in.time, ws.waves);
   }
@@ -536,7 +539,7 @@ Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Wor
   o[Channel::gyro_tilt] = still ? 0.0 : -inertia * s.omega * w[2];
   o[Channel::gyro_yaw] = still ? 0.0 : inertia * s.omega * w[1];
   o[Channel::min_cavitation_margin] = std::isinf(margin) ? std::nan("") : margin;
-  const HubWave hub = hub_wave(ws.waves);  // zeros without waves
+  const HubWave hub = hub_wave(ws.waves, in.time);  // zeros without waves
   o[Channel::surface_elevation_hub] = hub.elevation;
   o[Channel::wave_u_hub] = hub.u_earth;
   o[Channel::wave_w_hub] = hub.w_earth;

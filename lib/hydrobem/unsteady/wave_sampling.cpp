@@ -107,6 +107,76 @@ void to_rotor(const Pose& p, const WaveKinematics& k, double u[3]) {
   for (int a = 0; a < 3; ++a) u[a] = p.body.rotation[0][a] * m[0] + p.body.rotation[1][a] * m[1] + p.body.rotation[2][a] * m[2];
 }
 
+// One grid row's values at one level (model.md §8), written as rotor-frame u_x, u_y, u_z, p per point.
+// Without precone the grid is a lattice in the disc's plane: along a row each component's phase and its
+// two depth exponentials change by constant factors, so the row needs one sincos and two exp per
+// component instead of one per point (the same sums as wave_kinematics, up to rounding; tested). A row
+// that leaves the water column (z > 0 or below the bed) or a coned grid takes wave_kinematics point by point.
+void grid_row(const WaveSampler& s, const Pose& p, double hub_depth, double T, std::size_t row, double* out) {
+  const std::size_t n = s.side;
+  const double z_rotor = s.origin + static_cast<double>(row) * s.spacing;
+  const auto earth = [&](double y, double X[3]) {
+    const double x[3] = {s.tan_cone * std::sqrt(y * y + z_rotor * z_rotor), y, z_rotor};
+    double M[3];
+    for (int a = 0; a < 3; ++a)
+      M[a] = p.body.offset[a] + p.body.rotation[a][0] * x[0] + p.body.rotation[a][1] * x[1] + p.body.rotation[a][2] * x[2];
+    X[0] = dot(M, p.ex), X[1] = dot(M, p.ey), X[2] = dot(M, p.ez) - hub_depth;
+  };
+  double first[3], last[3];
+  earth(s.origin, first);
+  earth(s.origin + static_cast<double>(n - 1) * s.spacing, last);
+  const WaveField& f = s.rotor;
+  const double h = f.water_depth;
+  const bool lattice = s.tan_cone == 0.0 && std::max(first[2], last[2]) <= 0.0 &&
+                       (!std::isfinite(h) || std::min(first[2], last[2]) >= -h);
+  std::vector<double> acc(4 * n, 0.0);  // earth u, v, w, p per point
+  if (!lattice) {
+    for (std::size_t a = 0; a < n; ++a) {
+      double X[3];
+      earth(s.origin + static_cast<double>(a) * s.spacing, X);
+      const WaveKinematics k = wave_kinematics(f, X[0], X[1], X[2], T);
+      acc[4 * a] = k.u, acc[4 * a + 1] = k.v, acc[4 * a + 2] = k.w, acc[4 * a + 3] = k.dynamic_pressure;
+    }
+  } else {
+    const double d[3] = {(last[0] - first[0]) / static_cast<double>(n - 1), (last[1] - first[1]) / static_cast<double>(n - 1),
+                         (last[2] - first[2]) / static_cast<double>(n - 1)};
+    const double rho_g = f.density * f.gravity;
+    for (const WaveComponent& c : f.components) {
+      const double theta = c.omega * T - c.k * (first[0] * c.cos_dir + first[1] * c.sin_dir) + c.phase;
+      const double step = -c.k * (d[0] * c.cos_dir + d[1] * c.sin_dir);
+      double cr = std::cos(theta), ci = std::sin(theta);
+      const double sr = std::cos(step), si = std::sin(step);
+      // e^{kz} and e^{−k(z+2h)} (zero in deep water) over 1 − e^{−2kh} and 1 + e^{−2kh}.
+      const bool deep = !std::isfinite(h);
+      double up = std::exp(c.k * first[2]), down = deep ? 0.0 : std::exp(-c.k * (first[2] + 2.0 * h));
+      const double up_step = std::exp(c.k * d[2]), down_step = deep ? 0.0 : std::exp(-c.k * d[2]);
+      const double e2h = deep ? 0.0 : std::exp(-2.0 * c.k * h);
+      const double over_minus = deep ? 1.0 : -1.0 / std::expm1(-2.0 * c.k * h), over_plus = 1.0 / (1.0 + e2h);
+      const double a_sigma = c.amplitude * c.sigma, a_p = c.amplitude * rho_g;
+      for (std::size_t a = 0; a < n; ++a) {
+        const double horizontal = (up + down) * over_minus, vertical = (up - down) * over_minus;
+        const double along = a_sigma * horizontal * cr;
+        acc[4 * a] += along * c.cos_dir;
+        acc[4 * a + 1] += along * c.sin_dir;
+        acc[4 * a + 2] -= a_sigma * vertical * ci;  // w = ∂η/∂t at the surface (waves.hpp)
+        acc[4 * a + 3] += a_p * (up + down) * over_plus * cr;
+        const double next = cr * sr - ci * si;
+        ci = cr * si + ci * sr;
+        cr = next;
+        up *= up_step;
+        down *= down_step;
+      }
+    }
+  }
+  for (std::size_t a = 0; a < n; ++a) {
+    WaveKinematics k;
+    k.u = acc[4 * a], k.v = acc[4 * a + 1], k.w = acc[4 * a + 2];
+    double* o = out + 4 * (row * n + a);
+    to_rotor(p, k, o);
+    o[3] = acc[4 * a + 3];
+  }
+}
+
 GridStencil stencil(const WaveSampler& s, double y, double z) {
   const auto axis = [&](double v, std::size_t& cell) {
     const double u = (v - s.origin) / s.spacing;
@@ -123,44 +193,37 @@ GridStencil stencil(const WaveSampler& s, double y, double z) {
   return g;
 }
 
-WaveValue at_stencil(const WaveSampler& s, const WaveLevels& w, const GridStencil& g) {
-  WaveValue v;
-  const double* now = w.grid.now.data();
+// Σ over the stencil of the grid values of one slot, times `scale`, added to v.
+void add_stencil(const WaveSampler& s, const std::vector<double>& grid, const GridStencil& g, double scale, WaveValue& v) {
+  const double* base = grid.data();
   for (std::size_t b = 0; b < 4; ++b)
     for (std::size_t a = 0; a < 4; ++a) {
-      const double* q = now + 4 * (g.first + b * s.side + a);
-      const double wt = g.w[4 * b + a];
+      const double* q = base + 4 * (g.first + b * s.side + a);
+      const double wt = scale * g.w[4 * b + a];
       v.u[0] += wt * q[0], v.u[1] += wt * q[1], v.u[2] += wt * q[2], v.pressure += wt * q[3];
     }
-  return v;
 }
 
 long floor_index(double t, double interval) { return static_cast<long>(std::floor(t / interval)); }
 
-// The levels of one ring still to evaluate for time t: slot k of 4 holds j ≡ k (mod 4).
-std::vector<std::pair<std::size_t, long>> missing(const TimeLevels& L, double t) {
+std::size_t slot_of(const TimeLevels& L, long j) {
+  const long n = static_cast<long>(L.level.size());
+  return static_cast<std::size_t>(((j % n) + n) % n);
+}
+
+// The levels j_first … j_last not yet in the ring, with their slots.
+std::vector<std::pair<std::size_t, long>> missing(const TimeLevels& L, long j_first, long j_last) {
   std::vector<std::pair<std::size_t, long>> out;
-  const long j0 = floor_index(t, L.interval);
-  for (long j = j0 - 1; j <= j0 + 2; ++j) {
-    const std::size_t slot = static_cast<std::size_t>(((j % 4) + 4) % 4);
+  for (long j = j_first; j <= j_last; ++j) {
+    const std::size_t slot = slot_of(L, j);
     if (!L.filled[slot] || L.level[slot] != j) out.push_back({slot, j});
   }
   return out;
 }
 
-// now = Catmull–Rom in time over the four levels around t (every level present).
-void interpolate_item(TimeLevels& L, double t, std::size_t item) {
+bool covers(const TimeLevels& L, double t) {
   const long j0 = floor_index(t, L.interval);
-  const auto wt = catmull_rom(t / L.interval - static_cast<double>(j0));
-  for (std::size_t k = 0; k < L.width; ++k) {
-    const std::size_t at = item * L.width + k;
-    double v = 0.0;
-    for (long d = 0; d < 4; ++d) {
-      const std::size_t slot = static_cast<std::size_t>((((j0 - 1 + d) % 4) + 4) % 4);
-      v += wt[static_cast<std::size_t>(d)] * L.values[slot][at];
-    }
-    L.now[at] = v;
-  }
+  return missing(L, j0 - 1, j0 + 2).empty();
 }
 
 }  // namespace
@@ -249,84 +312,114 @@ WaveSampler make_wave_sampler(const SimulationCase& c, const std::vector<double>
   return s;
 }
 
+TimeWeights time_weights(const TimeLevels& L, double t) {
+  TimeWeights tw;
+  const long j0 = floor_index(t, L.interval);
+  const auto w = catmull_rom(t / L.interval - static_cast<double>(j0));
+  for (int d = 0; d < 4; ++d) {
+    tw.slot[d] = slot_of(L, j0 - 1 + d);
+    tw.w[d] = w[static_cast<std::size_t>(d)];
+  }
+  return tw;
+}
+
 WaveLevels make_wave_levels(const WaveSampler& s) {
   WaveLevels w;
   if (!s.active()) return w;
-  const auto init = [](TimeLevels& L, double interval, std::size_t items, std::size_t width) {
+  const auto init = [](TimeLevels& L, double interval, std::size_t slots, std::size_t items, std::size_t width) {
     L.interval = interval, L.items = items, L.width = width;
-    for (auto& v : L.values) v.assign(items * width, 0.0);
-    L.now.assign(items * width, 0.0);
+    L.level.assign(slots, 0);
+    L.filled.assign(slots, 0);
+    L.values.assign(slots, std::vector<double>(items * width, 0.0));
   };
-  init(w.grid, s.grid_interval, s.side * s.side, 4);
-  init(w.hub, s.hub_interval, 1, 7);
+  init(w.grid, s.grid_interval, 4, s.side * s.side, 4);
+  init(w.node, s.grid_interval, 4, s.node.size(), 4);
+  // The hub's levels for every time up to the grid's next level (prepared with it: no extra team work).
+  init(w.hub, s.hub_interval, static_cast<std::size_t>(std::ceil(s.grid_interval / s.hub_interval)) + 6, 1, 7);
   return w;
 }
+
+bool waves_ready(const WaveLevels& w, double t) { return covers(w.grid, t) && covers(w.hub, t); }
 
 void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, WaveLevels& w) {
   const double hub_depth = c.env.site.hub_depth.value_or(0.0);
   // Every thread lists the same missing levels (the rings change only in the single below).
-  const auto grid_missing = missing(w.grid, t), hub_missing = missing(w.hub, t);
-  if (!grid_missing.empty() || !hub_missing.empty()) {
-    std::vector<Pose> grid_pose, hub_pose;
-    for (const auto& [slot, j] : grid_missing) grid_pose.push_back(pose_at(c, static_cast<double>(j) * w.grid.interval));
-    for (const auto& [slot, j] : hub_missing) hub_pose.push_back(pose_at(c, static_cast<double>(j) * w.hub.interval));
-    const std::size_t points = w.grid.items;
-    const long total = static_cast<long>(grid_missing.size() * points + hub_missing.size());
-#pragma omp for schedule(static)
-    for (long q = 0; q < total; ++q) {
-      const std::size_t item = static_cast<std::size_t>(q);
-      if (item < grid_missing.size() * points) {
-        const std::size_t l = item / points, g = item % points;
-        const double T = static_cast<double>(grid_missing[l].second) * w.grid.interval;
-        const double y = s.origin + static_cast<double>(g % s.side) * s.spacing;
-        const double z = s.origin + static_cast<double>(g / s.side) * s.spacing;
-        const double x[3] = {s.tan_cone * std::sqrt(y * y + z * z), y, z};
-        const WaveKinematics k = earth_kinematics(s.rotor, grid_pose[l], hub_depth, x, T);
-        double* out = &w.grid.values[grid_missing[l].first][4 * g];
-        to_rotor(grid_pose[l], k, out);
-        out[3] = k.dynamic_pressure;
-      } else {
-        const std::size_t l = item - grid_missing.size() * points;
-        const double T = static_cast<double>(hub_missing[l].second) * w.hub.interval;
-        const double x[3] = {0.0, 0.0, 0.0};
-        const WaveKinematics k = earth_kinematics(s.all, hub_pose[l], hub_depth, x, T);
-        double* out = w.hub.values[hub_missing[l].first].data();
-        out[0] = k.elevation, out[1] = k.u, out[2] = k.w;
-        to_rotor(hub_pose[l], k, out + 3);
-        out[6] = k.dynamic_pressure;
-      }
-    }
-#pragma omp single
-    {
-      for (const auto& [slot, j] : grid_missing) w.grid.level[slot] = j, w.grid.filled[slot] = true;
-      for (const auto& [slot, j] : hub_missing) w.hub.level[slot] = j, w.hub.filled[slot] = true;
+  const long j0 = floor_index(t, w.grid.interval);
+  const auto grid_missing = missing(w.grid, j0 - 1, j0 + 2);
+  const double horizon = static_cast<double>(j0 + 1) * w.grid.interval;  // the grid's next level event
+  const auto hub_missing = missing(w.hub, floor_index(t, w.hub.interval) - 1,
+                                   std::min(floor_index(std::max(t, horizon), w.hub.interval) + 2,
+                                            floor_index(t, w.hub.interval) - 2 + static_cast<long>(w.hub.level.size())));
+  if (grid_missing.empty() && hub_missing.empty()) return;
+  std::vector<Pose> grid_pose, hub_pose;
+  for (const auto& [slot, j] : grid_missing) grid_pose.push_back(pose_at(c, static_cast<double>(j) * w.grid.interval));
+  for (const auto& [slot, j] : hub_missing) hub_pose.push_back(pose_at(c, static_cast<double>(j) * w.hub.interval));
+  const std::size_t rows = s.side, grid_items = grid_missing.size() * rows;
+  const long total = static_cast<long>(grid_items + hub_missing.size());
+#pragma omp for schedule(dynamic, 1)  // rows and hub levels differ in cost; each item writes its own slots
+  for (long q = 0; q < total; ++q) {
+    const std::size_t item = static_cast<std::size_t>(q);
+    if (item < grid_items) {
+      const std::size_t l = item / rows, row = item % rows;
+      const double T = static_cast<double>(grid_missing[l].second) * w.grid.interval;
+      grid_row(s, grid_pose[l], hub_depth, T, row, w.grid.values[grid_missing[l].first].data());
+    } else {
+      const std::size_t l = item - grid_items;
+      const double T = static_cast<double>(hub_missing[l].second) * w.hub.interval;
+      const double x[3] = {0.0, 0.0, 0.0};
+      const WaveKinematics k = earth_kinematics(s.all, hub_pose[l], hub_depth, x, T);
+      double* out = w.hub.values[hub_missing[l].first].data();
+      out[0] = k.elevation, out[1] = k.u, out[2] = k.w;
+      to_rotor(hub_pose[l], k, out + 3);
+      out[6] = k.dynamic_pressure;
     }
   }
-  const long points = static_cast<long>(w.grid.items);
+  // The mesh nodes' values at the new levels: each node's fixed stencil, once per level.
+  const std::size_t nodes = w.node.items;
+  const long node_items = static_cast<long>(grid_missing.size() * nodes);
 #pragma omp for schedule(static)
-  for (long g = 0; g < points; ++g) interpolate_item(w.grid, t, static_cast<std::size_t>(g));
+  for (long q = 0; q < node_items; ++q) {
+    const std::size_t l = static_cast<std::size_t>(q) / nodes, m = static_cast<std::size_t>(q) % nodes;
+    WaveValue v;
+    add_stencil(s, w.grid.values[grid_missing[l].first], s.node[m], 1.0, v);
+    double* out = &w.node.values[grid_missing[l].first][4 * m];
+    out[0] = v.u[0], out[1] = v.u[1], out[2] = v.u[2], out[3] = v.pressure;
+  }
 #pragma omp single
   {
-    interpolate_item(w.hub, t, 0);
-    w.time = t;
-    w.prepared = true;
+    for (const auto& [slot, j] : grid_missing) {
+      w.grid.level[slot] = w.node.level[slot] = j;
+      w.grid.filled[slot] = w.node.filled[slot] = 1;
+    }
+    for (const auto& [slot, j] : hub_missing) w.hub.level[slot] = j, w.hub.filled[slot] = 1;
   }
 }
 
-WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, std::size_t m) {
-  if (s.sampling == WaveSampling::hub) return hub_wave(w).value;
-  return at_stencil(s, w, s.node[m]);
+WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, std::size_t m) {
+  if (s.sampling == WaveSampling::hub) return hub_wave(w, t).value;
+  WaveValue v;
+  for (int d = 0; d < 4; ++d) {
+    const double* q = &w.node.values[tw.slot[d]][4 * m];
+    v.u[0] += tw.w[d] * q[0], v.u[1] += tw.w[d] * q[1], v.u[2] += tw.w[d] * q[2], v.pressure += tw.w[d] * q[3];
+  }
+  return v;
 }
 
-WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, double y, double z) {
-  if (s.sampling == WaveSampling::hub) return hub_wave(w).value;
-  return at_stencil(s, w, stencil(s, y, z));
+WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, double y, double z) {
+  if (s.sampling == WaveSampling::hub) return hub_wave(w, t).value;
+  const GridStencil g = stencil(s, y, z);
+  WaveValue v;
+  for (int d = 0; d < 4; ++d) add_stencil(s, w.grid.values[tw.slot[d]], g, tw.w[d], v);
+  return v;
 }
 
-HubWave hub_wave(const WaveLevels& w) {
+HubWave hub_wave(const WaveLevels& w, double t) {
   HubWave h;
-  if (w.hub.now.size() < 7) return h;
-  const double* v = w.hub.now.data();
+  if (w.hub.values.empty()) return h;
+  const TimeWeights tw = time_weights(w.hub, t);
+  double v[7] = {};
+  for (int d = 0; d < 4; ++d)
+    for (int k = 0; k < 7; ++k) v[k] += tw.w[d] * w.hub.values[tw.slot[d]][static_cast<std::size_t>(k)];
   h.elevation = v[0], h.u_earth = v[1], h.w_earth = v[2];
   h.value.u[0] = v[3], h.value.u[1] = v[4], h.value.u[2] = v[5], h.value.pressure = v[6];
   return h;

@@ -27,15 +27,21 @@ struct WaveValue {
   double pressure = 0.0;
 };
 
-// Values of `width` doubles per item at coarse times T_j = j·interval, four levels around the current time.
+// Values of `width` doubles per item at coarse times T_j = j·interval, in a ring of slots (slot j mod size).
 struct TimeLevels {
   double interval = 0.0;
   std::size_t items = 0, width = 0;
-  std::array<long, 4> level{{0, 0, 0, 0}};  // j held by each slot
-  std::array<bool, 4> filled{{false, false, false, false}};
-  std::array<std::vector<double>, 4> values;  // [slot][item·width + k]
-  std::vector<double> now;                    // interpolated at the last prepared time
+  std::vector<long> level;                  // j held by each slot
+  std::vector<char> filled;
+  std::vector<std::vector<double>> values;  // [slot][item·width + k]
 };
+
+// The four slots around a time and their Catmull–Rom weights (levels j0 − 1 … j0 + 2, j0 = ⌊t/interval⌋).
+struct TimeWeights {
+  std::size_t slot[4] = {0, 0, 0, 0};
+  double w[4] = {0.0, 0.0, 0.0, 0.0};
+};
+TimeWeights time_weights(const TimeLevels& L, double t);
 
 // The 4 × 4 grid points and weights of a point in the plane.
 struct GridStencil {
@@ -61,30 +67,30 @@ struct WaveSampler {
 // rotor-frame y and z (m).
 WaveSampler make_wave_sampler(const SimulationCase& c, const std::vector<double>& node_y, const std::vector<double>& node_z);
 
-// Per run: the grid's and the hub's coarse levels and their values at the prepared time.
+// Per run: the coarse levels of the grid, of the mesh nodes (the grid's values interpolated in the plane
+// once per level) and of the hub point (enough levels to reach the grid's next one).
 struct WaveLevels {
-  TimeLevels grid, hub;  // grid: u_x, u_y, u_z (rotor frame), p per point; hub: see HubWave
-  double time = 0.0;
-  bool prepared = false;
+  TimeLevels grid, node, hub;  // grid, node: u_x, u_y, u_z (rotor frame), p; hub: see HubWave
 };
 WaveLevels make_wave_levels(const WaveSampler& s);
 
-// The hub point's values at the prepared time: η at its position, its earth-frame u and w (channels),
-// and its rotor-frame velocity and dynamic pressure (the `hub` sampling).
+// The hub point's values: η at its position, its earth-frame u and w (channels), and its rotor-frame
+// velocity and dynamic pressure (the `hub` sampling).
 struct HubWave {
   double elevation = 0.0, u_earth = 0.0, w_earth = 0.0;
   WaveValue value;
 };
 
-// Brings the levels to time t. Call from every thread of a team (or serially): work is shared out with
-// orphaned `omp for` loops.
+// Whether the levels cover time t; if not, prepare_waves(t) brings them there.
+bool waves_ready(const WaveLevels& w, double t);
+// Call from every thread of a team (or serially): work is shared out with orphaned `omp for` loops.
 void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, WaveLevels& w);
 
-// Values at the prepared time: at mesh node m, at a point of rotor-frame (y, z), at the hub. With `hub`
-// sampling every point takes the hub's value.
-WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, std::size_t m);
-WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, double y, double z);
-HubWave hub_wave(const WaveLevels& w);
+// Values at a time the levels cover, `tw` = time_weights(w.grid, t): at mesh node m, at a point of
+// rotor-frame (y, z); the hub at t. With `hub` sampling every point takes the hub's value.
+WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, std::size_t m);
+WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, double y, double z);
+HubWave hub_wave(const WaveLevels& w, double t);
 
 // max over t ∈ [0, 1] and phase of |Catmull–Rom interpolant − exact| for e^{iκs} sampled at s = −1, 0, 1, 2
 // (unit amplitude): the error measure that sets the grid spacing (κ = k h) and the interval (κ = ω ΔT).
