@@ -228,3 +228,40 @@ TEST_CASE("with body motion the grid moves with the rotor and still matches the 
   CHECK(scale > 0.1);
   CHECK(worst < 0.01 * scale);
 }
+
+TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its row recurrences are exact)", "[unsteady][waves]") {
+  SimulationCase c = test::constant_case("rm1", 2.0, 7.0, 0.01, 10.0, 12);
+  c.waves = study_waves(60.0);
+  c.yaw = Schedule::constant(20.0 * deg);  // the earth axes turned against the rotor's
+  const Parameters p = make_parameters(c);
+  Workspace ws = make_workspace(p);
+  const WaveSampler& s = p.waves;
+  const double hub_depth = *c.env.site.hub_depth;
+  const FlowAxes axes = flow_axes(c.yaw.at(0.0), 0.0);
+  double worst = 0.0, scale = 0.0;
+  for (long j = 3; j < 40; j += 7) {
+    const double t = static_cast<double>(j) * s.grid_interval;
+    prepare_waves(c, s, t, ws.waves);
+    const TimeWeights tw = time_weights(ws.waves.grid, t);
+    for (std::size_t b = 1; b + 2 < s.side; b += 3)
+      for (std::size_t a = 1; a + 2 < s.side; a += 2) {
+        const double y = s.origin + static_cast<double>(a) * s.spacing, z = s.origin + static_cast<double>(b) * s.spacing;
+        const WaveValue v = wave_at_point(s, ws.waves, tw, t, y, z);
+        // Earth position of rotor point (0, y, z): x along the current d, y = up × d, z up.
+        const double X[3] = {0.0, y, z};
+        const double ey[3] = {axes.up[1] * axes.d[2] - axes.up[2] * axes.d[1], axes.up[2] * axes.d[0] - axes.up[0] * axes.d[2],
+                              axes.up[0] * axes.d[1] - axes.up[1] * axes.d[0]};
+        const double xe = X[0] * axes.d[0] + X[1] * axes.d[1] + X[2] * axes.d[2];
+        const double ye = X[0] * ey[0] + X[1] * ey[1] + X[2] * ey[2];
+        const double ze = X[0] * axes.up[0] + X[1] * axes.up[1] + X[2] * axes.up[2] - hub_depth;
+        const WaveKinematics k = wave_kinematics(s.rotor, xe, ye, ze, t);
+        const double U[3] = {k.u * axes.d[0] + k.v * ey[0] + k.w * axes.up[0], k.u * axes.d[1] + k.v * ey[1] + k.w * axes.up[1],
+                             k.u * axes.d[2] + k.v * ey[2] + k.w * axes.up[2]};
+        for (int q = 0; q < 3; ++q) worst = std::max(worst, std::fabs(v.u[q] - U[q])), scale = std::max(scale, std::fabs(U[q]));
+        CHECK(v.pressure == Approx(k.dynamic_pressure).margin(1e-9 * 1025 * 9.81));
+      }
+  }
+  INFO("worst " << worst << " m/s of " << scale << " m/s");
+  CHECK(scale > 0.05);
+  CHECK(worst < 1e-12 * scale);  // rounding only (3.6e-16 m/s here)
+}
