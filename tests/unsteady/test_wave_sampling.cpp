@@ -81,9 +81,9 @@ TEST_CASE("the wave grid and its coarse times reproduce the direct sum's statist
       prepare_waves(c, p.waves, t, ws.waves);
       for (std::size_t q = 0; q < n; ++q) {
         const Probe& pr = probes[q];
-        const TimeWeights tw = time_weights(ws.waves.grid, t);
-        const WaveValue v = pr.node == SIZE_MAX ? wave_at_point(p.waves, ws.waves, tw, t, pr.y, pr.z)
-                                                : wave_at_node(p.waves, ws.waves, tw, t, pr.node);
+        const WaveNow now = wave_now(ws.waves, t);
+        const WaveValue v = pr.node == SIZE_MAX ? wave_at_point(p.waves, ws.waves, now, pr.y, pr.z)
+                                                : wave_at_node(p.waves, ws.waves, now, pr.node);
         // No body motion and no yaw: the rotor frame is the earth frame, the hub at z = −hub depth.
         const WaveKinematics k = wave_kinematics(p.waves.all, 0.0, pr.y, pr.z - hub_depth, t);
         const double f[4] = {v.u[0], v.u[1], v.u[2], v.pressure}, d[4] = {k.u, k.v, k.w, k.dynamic_pressure};
@@ -220,7 +220,7 @@ TEST_CASE("with body motion the grid moves with the rotor and still matches the 
       double M[3];
       for (int a = 0; a < 3; ++a) M[a] = k.u * axes.d[a] + k.v * ey[a] + k.w * axes.up[a];
       for (int a = 0; a < 3; ++a) U[a] = in.body.rotation[0][a] * M[0] + in.body.rotation[1][a] * M[1] + in.body.rotation[2][a] * M[2];
-      const WaveValue v = wave_at_node(p.waves, ws.waves, time_weights(ws.waves.grid, t), t, m);
+      const WaveValue v = wave_at_node(p.waves, ws.waves, wave_now(ws.waves, t), m);
       for (int a = 0; a < 3; ++a) worst = std::max(worst, std::fabs(v.u[a] - U[a])), scale = std::max(scale, std::fabs(U[a]));
     }
   }
@@ -242,11 +242,11 @@ TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its 
   for (long j = 3; j < 40; j += 7) {
     const double t = static_cast<double>(j) * s.grid_interval;
     prepare_waves(c, s, t, ws.waves);
-    const TimeWeights tw = time_weights(ws.waves.grid, t);
+    const WaveNow now = wave_now(ws.waves, t);
     for (std::size_t b = 1; b + 2 < s.side; b += 3)
       for (std::size_t a = 1; a + 2 < s.side; a += 2) {
         const double y = s.origin + static_cast<double>(a) * s.spacing, z = s.origin + static_cast<double>(b) * s.spacing;
-        const WaveValue v = wave_at_point(s, ws.waves, tw, t, y, z);
+        const WaveValue v = wave_at_point(s, ws.waves, now, y, z);
         // Earth position of rotor point (0, y, z): x along the current d, y = up × d, z up.
         const double X[3] = {0.0, y, z};
         const double ey[3] = {axes.up[1] * axes.d[2] - axes.up[2] * axes.d[1], axes.up[2] * axes.d[0] - axes.up[0] * axes.d[2],

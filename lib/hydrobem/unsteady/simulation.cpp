@@ -165,9 +165,9 @@ bool flows_current(const Workspace& ws, const Inputs& in, double omega) {
 }
 
 void set_flow(const Parameters& p, const StepFrame& k, const ElementFrame& f, std::size_t i, std::size_t m, Workspace& ws,
-              const TimeWeights& tw, double t) {
+              const WaveNow& now) {
   WaveValue wave;
-  if (p.waves.active()) wave = wave_at_node(p.waves, ws.waves, tw, t, m);
+  if (p.waves.active()) wave = wave_at_node(p.waves, ws.waves, now, m);
   const PointFlow pf = point_flow(p, k, i, f, p.waves.active() ? &wave : nullptr);
   ws.vx0[m] = pf.v.vx;
   ws.vy0[m] = pf.v.vy;
@@ -260,7 +260,7 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
 #pragma omp parallel
   {
     if (wave_update) prepare_waves(*p.sim, p.waves, in.time, ws.waves);
-    const TimeWeights tw = waves ? time_weights(ws.waves.grid, in.time) : TimeWeights{};
+    const WaveNow now = waves ? wave_now(ws.waves, in.time) : WaveNow{};
 #pragma omp for schedule(static)
     for (long jl = 0; jl < nj; ++jl) {
       const std::size_t j = static_cast<std::size_t>(jl);
@@ -269,7 +269,7 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
       long bad = 0;
       for (std::size_t i = 0; i < p.radii; ++i) {
         const std::size_t m = j * p.radii + i;
-        if (!reuse) set_flow(p, k, f, i, m, ws, tw, in.time);
+        if (!reuse) set_flow(p, k, f, i, m, ws, now);
         if (!update(i, m, LocalInflow{ws.vx0[m], ws.vy0[m]}, ws.speed[m])) ++bad;
       }
       ws.column_unconverged[j] = bad;
@@ -412,11 +412,11 @@ void blade_outputs(const Parameters& p, const StepFrame& k, const Inputs& in, co
   std::vector<ElementState>& el = ws.blade[static_cast<std::size_t>(b)];
   double margin = cavitation ? std::numeric_limits<double>::infinity() : std::nan("");
   const bool waves = p.waves.active();
-  const TimeWeights tw = waves ? time_weights(ws.waves.grid, in.time) : TimeWeights{};
+  const WaveNow now = waves ? wave_now(ws.waves, in.time) : WaveNow{};
   for (std::size_t i = 0; i < p.radii; ++i) {
     const double rc = rotor.elements[i].r * p.cos_cone;
     WaveValue wave;
-    if (waves) wave = wave_at_point(p.waves, ws.waves, tw, in.time, rc * f.er[1], rc * f.er[2]);
+    if (waves) wave = wave_at_point(p.waves, ws.waves, now, rc * f.er[1], rc * f.er[2]);
     const PointFlow pf = point_flow(p, k, i, f, waves ? &wave : nullptr);
     const std::size_t m0 = j0 * p.radii + i, m1 = j1 * p.radii + i;
     const double factor = 1.0 + factor_psi * rotor.elements[i].r;

@@ -395,8 +395,17 @@ void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, Wave
   }
 }
 
-WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, std::size_t m) {
-  if (s.sampling == WaveSampling::hub) return hub_wave(w, t).value;
+WaveNow wave_now(const WaveLevels& w, double t) {
+  WaveNow now;
+  if (w.grid.values.empty()) return now;
+  now.grid = time_weights(w.grid, t);
+  now.hub = hub_wave(w, t);
+  return now;
+}
+
+WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const WaveNow& now, std::size_t m) {
+  if (s.sampling == WaveSampling::hub) return now.hub.value;
+  const TimeWeights& tw = now.grid;
   WaveValue v;
   for (int d = 0; d < 4; ++d) {
     const double* q = &w.node.values[tw.slot[d]][4 * m];
@@ -405,11 +414,11 @@ WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const TimeWeig
   return v;
 }
 
-WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, double y, double z) {
-  if (s.sampling == WaveSampling::hub) return hub_wave(w, t).value;
+WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const WaveNow& now, double y, double z) {
+  if (s.sampling == WaveSampling::hub) return now.hub.value;
   const GridStencil g = stencil(s, y, z);
   WaveValue v;
-  for (int d = 0; d < 4; ++d) add_stencil(s, w.grid.values[tw.slot[d]], g, tw.w[d], v);
+  for (int d = 0; d < 4; ++d) add_stencil(s, w.grid.values[now.grid.slot[d]], g, now.grid.w[d], v);
   return v;
 }
 

@@ -86,11 +86,19 @@ bool waves_ready(const WaveLevels& w, double t);
 // Call from every thread of a team (or serially): work is shared out with orphaned `omp for` loops.
 void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, WaveLevels& w);
 
-// Values at a time the levels cover, `tw` = time_weights(w.grid, t): at mesh node m, at a point of
-// rotor-frame (y, z); the hub at t. With `hub` sampling every point takes the hub's value.
-WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, std::size_t m);
-WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const TimeWeights& tw, double t, double y, double z);
+// What every read at one time shares (computed once per thread and step): the grid's time weights and
+// the hub point's values.
+struct WaveNow {
+  TimeWeights grid;
+  HubWave hub;
+};
+WaveNow wave_now(const WaveLevels& w, double t);  // t covered by the levels
 HubWave hub_wave(const WaveLevels& w, double t);
+
+// Values at mesh node m and at a point of rotor-frame (y, z). With `hub` sampling every point takes the
+// hub's value.
+WaveValue wave_at_node(const WaveSampler& s, const WaveLevels& w, const WaveNow& now, std::size_t m);
+WaveValue wave_at_point(const WaveSampler& s, const WaveLevels& w, const WaveNow& now, double y, double z);
 
 // max over t ∈ [0, 1] and phase of |Catmull–Rom interpolant − exact| for e^{iκs} sampled at s = −1, 0, 1, 2
 // (unit amplitude): the error measure that sets the grid spacing (κ = k h) and the interval (κ = ω ΔT).
