@@ -79,4 +79,11 @@ Table table(const std::string& csv) {
   return t;
 }
 
+std::vector<std::string> dir_listing(const std::string& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 }  // namespace hydrobem::test

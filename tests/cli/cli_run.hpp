@@ -18,6 +18,12 @@ std::string temp_dir(const std::string& name);
 
 std::string source_path(const std::string& relative);  // HYDROBEM_SOURCE_DIR / relative
 
+// 's' in single quotes, for run_cli's shell (paths without a quote of their own).
+inline std::string q(const std::string& s) { return "'" + s + "'"; }
+
+// The names in a directory, sorted (to see that a failed run wrote nothing).
+std::vector<std::string> dir_listing(const std::string& dir);
+
 // CSV rows as strings; the header is row 0.
 std::vector<std::vector<std::string>> parse_csv(const std::string& text);
 

@@ -24,14 +24,9 @@ using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
 using hydrobem::test::write_text;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
-std::vector<std::string> dir_listing(const fs::path& d) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using hydrobem::test::dir_listing;
 
 const std::string rm1 = source_path("blades/rm1.json");
 const std::string rm1_dat = source_path("blades/rm1/MHK_RM1_AeroDyn_Blade.dat");

@@ -21,7 +21,7 @@ using hydrobem::test::slurp;
 using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
 // The import command an export's README gives (its ```sh block, continuation lines joined), without
 // the leading "hydrobem "; empty when there is none.

@@ -15,7 +15,7 @@ using hydrobem::test::write_text;
 
 namespace {
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
 // blades/bahaj2007.json (9 stations) with its polar path made absolute and its "elements" as given
 // (null: no key), written to dir/name.

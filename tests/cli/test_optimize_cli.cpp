@@ -35,7 +35,7 @@ using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
 using hydrobem::test::write_text;
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
 // Full precision, so that curve sees the summary's doubles exactly.
 std::string num(double v) {

@@ -37,14 +37,9 @@ const std::string series_header =
     "yaw_moment_Nm,cp,ct,mean_axial_induction,tau1_s,blade1_root_flap_Nm,blade1_root_edge_Nm,gyro_tilt_Nm,gyro_yaw_Nm,"
     "min_cavitation_margin,surface_elevation_hub_m,wave_u_hub_mps,wave_w_hub_mps";  // issue 7's, then issue 9's
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
-std::vector<std::string> dir_listing(const fs::path& d) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using hydrobem::test::dir_listing;
 
 // A valid one-second case: RM1 (by absolute path) at TSR 7 in 2 m/s, 20 steps of 0.05 s, 8 azimuths.
 json small_case() {

@@ -33,14 +33,9 @@ constexpr double hub_depth = 20.0, water_depth = 50.0;  // RM1's site
 
 const std::string kinematics_header = "time_s,point,x_m,y_m,z_m,elevation_m,u_mps,v_mps,w_mps,dynamic_pressure_Pa";
 
-std::string q(const std::string& s) { return "'" + s + "'"; }
+using hydrobem::test::q;
 
-std::vector<std::string> dir_listing(const fs::path& d) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
+using hydrobem::test::dir_listing;
 
 // A valid one-second case (RM1 by absolute path, 20 steps of 0.05 s, 8 azimuths) with `waves`.
 json wave_case(const json& waves) {
