@@ -291,6 +291,16 @@ std::vector<BadStudy> bad_studies() {
          s.erase("constraints");
        },
        "line 3", "cp must be a finite number (got 'abc')", {{"table.csv", "tsr,cp\n1,0.1\n2,abc\n"}}, "table.csv"},
+      {"unknown objective", [](json& s) { s["objective"] = "min-cp"; }, "/objective", "must be \"max-cp\""},
+      {"control points not increasing", [](json& s) { s["variables"]["twist"]["r_over_R"] = {0.1, 0.5, 0.3, 1.0}; },
+       "/variables/twist/r_over_R/2", "must be strictly increasing (got 0.3 after 0.5)"},
+      {"cavitation safety factor below 1", [](json& s) { s["constraints"]["cavitation"]["sf"] = 0.8; },
+       "/constraints/cavitation/sf", "must be >= 1 (got 0.8)"},
+      {"operating tsr and rpm", [](json& s) { s["operating"]["rpm"] = 12; }, "/operating", "must give tsr or rpm, not both"},
+      {"a zero rpm step", [](json& s) { s["check_transients"]["rpm_step"] = 0; }, "/check_transients/rpm_step",
+       "must not be 0 (no step)"},
+      {"multistart algorithm without its local one", [](json& s) { s["algorithm"]["name"] = "G_MLSL_LDS"; }, "/algorithm/local",
+       "is required by G_MLSL_LDS"},
   };
 }
 
@@ -298,6 +308,7 @@ std::vector<BadStudy> bad_studies() {
 
 TEST_CASE("optimize: bad study files exit 2 naming the file and the pointer, before any evaluation and output",
           "[cli][optimize][errors]") {
+  CHECK(bad_studies().size() >= 15);  // the acceptance 6 (the reader's unit tests add more)
   for (const auto& b : bad_studies()) {
     DYNAMIC_SECTION(b.name) {
       const std::string dir = temp_dir("optimize-bad");
