@@ -265,3 +265,43 @@ TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its 
   CHECK(scale > 0.05);
   CHECK(worst < 1e-12 * scale);  // rounding only (3.6e-16 m/s here)
 }
+
+TEST_CASE("under a crest the cavitation margin is the current-only margin at the crest's speed and head (hub sampling)", "[unsteady][waves]") {
+  // Quasi-steady steps and hub sampling: at a crest of a regular wave along the current every node and
+  // element sees u = +u_amp (w = 0) and the dynamic pressure ρ g A f_p, the same as a current faster by
+  // u_amp with the hub deeper by A f_p (model.md §5, §8). Both runs at the same rotor speed and azimuth.
+  const double H = 1.0, T = 9.0, h = 50.0, z = -20.0, g = 9.81, omega = 2 * pi / T;
+  double k = omega * omega / g;  // ω² = g k tanh(kh), Newton's method here
+  for (int it = 0; it < 50; ++it) k -= (g * k * std::tanh(k * h) - omega * omega) / (g * std::tanh(k * h) + g * k * h / std::pow(std::cosh(k * h), 2));
+  const double u_amp = 0.5 * H * omega * std::cosh(k * (z + h)) / std::sinh(k * h);
+  const double head = 0.5 * H * std::cosh(k * (z + h)) / std::cosh(k * h);
+  const auto margin_at = [](const SimulationCase& c, double t) {
+    double m = std::nan("");
+    simulate(c, {[&](const Outputs& o) {
+                   if (std::fabs(o[Channel::time] - t) < 1e-9) m = o[Channel::min_cavitation_margin];
+                 },
+                 {}});
+    return m;
+  };
+  SimulationCase c = test::constant_case("rm1", 2.0, 7.0, 0.05, T, 12);
+  c.dynamic_wake = false;
+  WaveSettings w;
+  w.spectrum = SpectrumKind::regular;
+  w.height = H;
+  w.period = T;
+  w.sampling = WaveSampling::hub;
+  c.waves = w;
+  const double with_waves = margin_at(c, T);  // θ = 2π at the hub: a crest
+  SimulationCase plain = c;
+  plain.waves.reset();
+  plain.current_speed = Schedule::constant(2.0 + u_amp);
+  plain.env.site.hub_depth = 20.0 + head;
+  const double current_only = margin_at(plain, T);
+  SimulationCase still = c;
+  still.waves.reset();
+  INFO("u_amp " << u_amp << " m/s, head " << head << " m: margins " << with_waves << " (crest), " << current_only
+                << " (current only), " << margin_at(still, T) << " (no waves)");
+  REQUIRE(std::isfinite(with_waves));
+  CHECK(with_waves == Approx(current_only).margin(1e-6));
+  CHECK(std::fabs(with_waves - margin_at(still, T)) > 1e-3);  // the waves do move it
+}

@@ -292,7 +292,7 @@ std::vector<Problem> wave_problems(const WaveSettings& s, double water_depth, do
     const double u = current_speed * std::cos(d.direction[worst]);
     if (!wavenumber_doppler(top, water_depth, g, u))
       out.push_back({"doppler", "the current (" + message_number(u) + " m/s along waves travelling towards " +
-                                    message_number(d.direction[worst]) + " rad) blocks the waves of " + message_number(top) +
+                                    message_number(d.direction[worst] * 180.0 / pi) + " deg) blocks the waves of " + message_number(top) +
                                     " rad/s: " + (regular ? "lengthen period_s" : "narrow frequency_range_rad_s") +
                                     " or turn doppler off"});
   }
