@@ -25,6 +25,8 @@ struct DesignArgs {
   double tsr = 0.0, tip_radius = 0.0, hub_radius = 0.0;
   int blades = 0, elements = 20;
   std::string airfoils, method = "schmitz", alpha_design = "best-ld", fluid = "seawater", name, output;
+  std::string rotational = "none";
+  double rotational_tsr = 0.0;  // 0: the design TSR
 };
 
 std::string num(double v) {
@@ -69,6 +71,10 @@ int run(const DesignArgs& a) {
   s.tip_radius = a.tip_radius;
   s.hub_radius = a.hub_radius;
   s.stations = a.elements;
+  s.rotational_correction = a.rotational == "du-selig" ? RotationalCorrection::du_selig
+                            : a.rotational == "snel"   ? RotationalCorrection::snel
+                                                       : RotationalCorrection::none;
+  s.rotational_tsr = a.rotational_tsr > 0.0 ? a.rotational_tsr : a.tsr;
   s.method = a.method == "betz" ? DesignMethod::betz : DesignMethod::schmitz;
   if (a.alpha_design != "best-ld") {
     const auto v = io::parse_number(a.alpha_design);
@@ -107,7 +113,8 @@ int run(const DesignArgs& a) {
   bf.name = a.name.empty() ? (a.output == "-" ? std::string("design") : fs::path(a.output).stem().string()) : a.name;
   bf.source = "hydrobem design --tsr " + num(a.tsr) + " --blades " + std::to_string(a.blades) + " --tip-radius " +
               num(a.tip_radius) + " --hub-radius " + num(a.hub_radius) + " --airfoils " + a.airfoils + " --method " +
-              a.method + " --alpha-design " + a.alpha_design + " --elements " + std::to_string(a.elements) + " --fluid " + a.fluid;
+              a.method + " --alpha-design " + a.alpha_design + " --elements " + std::to_string(a.elements) + " --fluid " + a.fluid +
+              (a.rotational == "none" ? std::string() : " --rotational-correction " + a.rotational + " --rotational-tsr " + num(s.rotational_tsr));
   if (a.fluid == "freshwater") bf.fluid = {998.0, 1.0e-6, 2339.0, 101325.0, 9.81};  // 20 °C
   // Airfoil paths relative to the output's directory; names from the files' stems, made unique. The
   // blends go to <stem>_airfoils/ beside the blade file, so that it stands on its own.
@@ -162,6 +169,10 @@ Command add_design(CLI::App& root) {
   app->add_option("--alpha-design", a->alpha_design, "Design angle of attack: best-ld (each polar's best cl/cd in its "
                                                      "first table) or degrees")->default_str("best-ld");
   app->add_option("--elements", a->elements, "Stations, cosine-spaced from hub to tip; they are the elements")->default_str("20");
+  app->add_option("--rotational-correction", a->rotational, "none, du-selig or snel: written to the blade, applied per "
+                                                           "element by every analysis (the design angles are the 2-D polars')")
+      ->check(CLI::IsMember({"none", "du-selig", "snel"}))->default_str("none");
+  app->add_option("--rotational-tsr", a->rotational_tsr, "Du-Selig's λ (default the design TSR)");
   app->add_option("--fluid", a->fluid, "seawater (1025 kg/m3) or freshwater (998 kg/m3)")
       ->check(CLI::IsMember({"seawater", "freshwater"}))->default_str("seawater");
   app->add_option("--name", a->name, "Rotor name (default: the output's stem)");

@@ -88,6 +88,21 @@ TEST_CASE("cli design: writes a blade file that loads and runs, polars relative 
   CHECK(l.exit_code == 0);
 }
 
+TEST_CASE("cli design: a rotational correction is written to the blade, lambda the design TSR unless given", "[cli][design]") {
+  const std::string dir = temp_dir("design-rc");
+  REQUIRE(run_cli(base + " --rotational-correction du-selig -o " + q(dir + "/a.json"), source_path("blades")).exit_code == 0);
+  REQUIRE(run_cli(base + " --rotational-correction snel --rotational-tsr 5 -o " + q(dir + "/b.json"), source_path("blades")).exit_code == 0);
+  const auto a = nlohmann::json::parse(slurp(dir + "/a.json")), b = nlohmann::json::parse(slurp(dir + "/b.json"));
+  CHECK(a["rotational_correction"]["method"] == "du-selig");
+  CHECK(a["rotational_correction"]["tsr"] == 6.0);
+  CHECK(b["rotational_correction"]["method"] == "snel");
+  CHECK_THAT(a["source"].get<std::string>(), Contains("--rotational-correction du-selig --rotational-tsr 6"));
+  CHECK(run_cli("curve " + q(dir + "/a.json") + " --tsr 6").exit_code == 0);
+  const auto bad = run_cli(base + " --rotational-correction airfoilprep -o " + q(dir + "/c.json"), source_path("blades"));
+  CHECK(bad.exit_code == 2);
+  CHECK_THAT(bad.err, Contains("--rotational-correction"));
+}
+
 TEST_CASE("cli design: betz, a given design angle and fresh water", "[cli][design]") {
   const std::string dir = temp_dir("design-betz");
   const auto r = run_cli(base + " --method betz --alpha-design 5 --fluid freshwater --name 'Betz rotor' -o " + q(dir + "/b.json"),

@@ -1034,3 +1034,33 @@ TEST_CASE("NLopt algorithms: the names come from the linked NLopt", "[optimize][
     CHECK_FALSE(hydrobem::nlopt_takes_inequality_constraints(n));
   }
 }
+
+TEST_CASE("study file: a design start may carry a rotational correction - Du-Selig's lambda the design TSR by default", "[io][study]") {
+  {
+    json d = design_block();
+    d["rotational_correction"] = "du-selig";
+    json e = example();
+    e["constraints"].erase("cavitation");
+    e["start"] = {{"design", d}};
+    const hydrobem::Study s = read_good(study_dir("design-rc"), e);
+    CHECK(s.blade.rotational_correction == hydrobem::RotationalCorrection::du_selig);
+    CHECK(s.blade.rotational_tsr == 6.0);
+  }
+  {
+    json d = design_block();
+    d["rotational_correction"] = {{"method", "snel"}, {"tsr", 4.5}};
+    json e = example();
+    e["constraints"].erase("cavitation");
+    e["start"] = {{"design", d}};
+    const hydrobem::Study s = read_good(study_dir("design-rc-object"), e);
+    CHECK(s.blade.rotational_correction == hydrobem::RotationalCorrection::snel);
+    CHECK(s.blade.rotational_tsr == 4.5);
+  }
+  json d = design_block();
+  d["rotational_correction"] = "viterna";
+  json e = example();
+  e["constraints"].erase("cavitation");  // the design block sets no hub depth
+  e["start"] = {{"design", d}};
+  const auto [path, o] = load("design-rc-bad", e);
+  CHECK_PROBLEM(path, o, "/start/design/rotational_correction", "must be \"none\", \"snel\" or \"du-selig\" (got \"viterna\")");
+}

@@ -63,6 +63,24 @@ std::optional<std::string> depth_problem(double d) {
   return std::nullopt;
 }
 
+void read_rotational_correction(const json& rc, const std::string& where, Blade& b, Problems& p) {
+  const auto method = [&](const std::string& m, const std::string& at) {
+    if (m == "none") b.rotational_correction = RotationalCorrection::none;
+    else if (m == "snel") b.rotational_correction = RotationalCorrection::snel;
+    else if (m == "du-selig") b.rotational_correction = RotationalCorrection::du_selig;
+    else p.add(at, "must be \"none\", \"snel\" or \"du-selig\" (got \"" + m + "\")");
+  };
+  if (rc.is_string()) method(rc.get<std::string>(), where);
+  else if (rc.is_object()) {
+    JsonObject ro(rc, where, p);
+    if (const auto m = ro.string("method", true)) method(*m, where + "/method");
+    if (const auto t = ro.number("tsr", false)) b.rotational_tsr = *t;
+    ro.reject_unknown();
+  } else {
+    p.add(where, "must be a string or an object {\"method\", \"tsr\"}");
+  }
+}
+
 BladeFile read_blade_file(const std::string& path) {
   const json j = parse_json_file(path);
   Problems p;
@@ -147,24 +165,7 @@ BladeFile read_blade_file(const std::string& path) {
       }
   }
 
-  // "rotational_correction": "none" | "snel" | "du-selig" | {"method": ..., "tsr": λ} (model.md §2).
-  if (const json* rc = root.member("rotational_correction", false)) {
-    const auto method = [&](const std::string& m, const std::string& where) {
-      if (m == "none") b.rotational_correction = RotationalCorrection::none;
-      else if (m == "snel") b.rotational_correction = RotationalCorrection::snel;
-      else if (m == "du-selig") b.rotational_correction = RotationalCorrection::du_selig;
-      else p.add(where, "must be \"none\", \"snel\" or \"du-selig\" (got \"" + m + "\")");
-    };
-    if (rc->is_string()) method(rc->get<std::string>(), "/rotational_correction");
-    else if (rc->is_object()) {
-      JsonObject ro(*rc, "/rotational_correction", p);
-      if (const auto m = ro.string("method", true)) method(*m, "/rotational_correction/method");
-      if (const auto t = ro.number("tsr", false)) b.rotational_tsr = *t;
-      ro.reject_unknown();
-    } else {
-      p.add("/rotational_correction", "must be a string or an object {\"method\", \"tsr\"}");
-    }
-  }
+  if (const json* rc = root.member("rotational_correction", false)) read_rotational_correction(*rc, "/rotational_correction", b, p);
 
   // "elements": "stations" | {"count": N, "spacing": "uniform" | "cosine"} (model.md §2).
   if (const json* e = root.member("elements", false)) {

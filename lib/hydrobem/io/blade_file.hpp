@@ -7,6 +7,7 @@
 #include "hydrobem/geometry/blade.hpp"
 #include "hydrobem/inflow/fluid.hpp"
 #include "hydrobem/io/polar_file.hpp"
+#include <nlohmann/json.hpp>
 
 namespace hydrobem::io {
 
@@ -26,6 +27,10 @@ struct BladeFile {
 
 // Why a hub or water depth (m) is out of the blade file's range, or nullopt (the case file's overrides too).
 std::optional<std::string> depth_problem(double depth);
+
+// A "rotational_correction" value at `where` (model.md §2): "none" | "snel" | "du-selig" | {"method": ..., "tsr": λ},
+// into the blade's method and λ (unchanged where absent); problems added, naming `where`.
+void read_rotational_correction(const nlohmann::json& value, const std::string& where, Blade& b, Problems& p);
 
 // Parses, validates (every problem collected) and loads the polars it names.
 BladeFile read_blade_file(const std::string& path);

@@ -145,6 +145,13 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
     }
   }
   d.stations = o.integer("stations", false).value_or(d.stations);
+  if (const json* rc = o.member("rotational_correction", false)) {
+    Blade read;
+    read.rotational_tsr = d.tsr;  // Du–Selig's λ: the design TSR unless given (as the design command)
+    read_rotational_correction(*rc, o.at("rotational_correction"), read, p);
+    d.rotational_correction = read.rotational_correction;
+    d.rotational_tsr = read.rotational_tsr;
+  }
   if (const auto f = choice<Fluid>(o, "fluid", false, {{"seawater", Fluid{}}, {"freshwater", fresh_water()}})) s.env.fluid = *f;
   const auto depth = [&](const char* key) {
     const auto v = o.number(key, false);

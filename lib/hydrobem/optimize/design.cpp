@@ -166,6 +166,8 @@ Blade design_blade(const DesignSettings& s) {
   b.tip_radius = s.tip_radius;
   b.hub_radius = s.hub_radius;
   b.elements = Elements::stations();
+  b.rotational_correction = s.rotational_correction;
+  b.rotational_tsr = s.rotational_tsr;
   const auto at_station = station_polars(s, b.airfoils);
   const auto radii = design_radii(s);
   for (std::size_t k = 0; k < radii.size(); ++k) {

@@ -25,6 +25,10 @@ struct DesignSettings {
   DesignMethod method = DesignMethod::schmitz;
   std::optional<double> alpha_design;  // rad; empty: each station's best cl/cd angle
   int stations = 20;                   // stations written to the blade, cosine-spaced, hub and tip included
+  // Written to the blade (applied per element by the analysis, model.md §2); the design angles are the 2-D
+  // polars'.
+  RotationalCorrection rotational_correction = RotationalCorrection::none;
+  double rotational_tsr = 7.0;
 };
 
 // Every problem of the settings, each naming its field: "tsr", "blades", "tip_radius", "hub_radius",
