@@ -68,6 +68,36 @@ TEST_CASE("max-cp reaches Glauert's ideal rotor at TSR 6", "[optimize][glauert]"
   CHECK(r.best.cp < ideal * 1.001);  // momentum theory's bound, up to discretisation
 }
 
+TEST_CASE("a local-solidity limit holds at every chord control point and costs Cp where it binds", "[optimize][glauert]") {
+  // Glauert's optimum has B c/(2π r) = 4 (1 − cos φ)/cl: 1.35 at r/R 0.1 and 0.14 at 0.5 with this polar
+  // (cl = 2π·6°), so a limit of 0.1 binds over the inner half and Cp must fall below the free optimum.
+  Study s = glauert_study();
+  const OptimizeResult free = optimize(s);
+  s.constraints.max_local_solidity = 0.1;
+  const OptimizeResult r = optimize(s);
+  INFO("Cp free " << free.best.cp << ", with the limit " << r.best.cp << "; " << r.active_constraints.size() << " active");
+  CHECK(r.feasible);
+  CHECK(r.best.cp < free.best.cp - 1e-4);
+  const auto& cps = s.variables.chord->r_over_R;
+  const Rotor best = make_rotor(r.best_blade);
+  bool binds = false;
+  for (const auto& name : r.active_constraints) binds = binds || name.rfind("max_local_solidity@", 0) == 0;
+  CHECK(binds);
+  // Between control points r_k < r_{k+1} PCHIP stays within the two control values, each within its limit,
+  // so an element there has B c/(2π r) ≤ σ r_{k+1}/r_k: a bound on the written blade that does not use the
+  // optimiser's own constraint values.
+  int checked = 0;
+  for (const auto& el : best.elements)
+    for (std::size_t k = 0; k + 1 < cps.size(); ++k) {
+      const double r0 = std::max(cps[k] * s.blade.tip_radius, s.blade.hub_radius), r1 = cps[k + 1] * s.blade.tip_radius;
+      if (el.r < r0 || el.r > r1) continue;
+      ++checked;
+      INFO("element at r " << el.r << ": local solidity " << s.blade.blades * el.chord / (2 * pi * el.r));
+      CHECK(s.blade.blades * el.chord / (2 * pi * el.r) <= 0.1 * r1 / r0 + 1e-9);
+    }
+  CHECK(checked > 50);
+}
+
 TEST_CASE("fit recovers a perturbed blade's Cp and Ct curves", "[optimize][fit]") {
   const io::BladeFile rm1 = test::shipped("rm1");
   const Rotor truth = make_rotor(rm1.blade);

@@ -1064,3 +1064,22 @@ TEST_CASE("study file: a design start may carry a rotational correction - Du-Sel
   const auto [path, o] = load("design-rc-bad", e);
   CHECK_PROBLEM(path, o, "/start/design/rotational_correction", "must be \"none\", \"snel\" or \"du-selig\" (got \"viterna\")");
 }
+
+TEST_CASE("study file: max_local_solidity is read, needs the chord variable and a positive value", "[io][study]") {
+  {
+    json e = example();
+    e["constraints"]["max_local_solidity"] = 0.6;
+    const hydrobem::Study s = read_good(study_dir("solidity"), e);
+    REQUIRE(s.constraints.max_local_solidity.has_value());
+    CHECK(*s.constraints.max_local_solidity == 0.6);
+  }
+  json e = example();
+  e["constraints"]["max_local_solidity"] = 0;
+  e["variables"].erase("chord");
+  e["constraints"].erase("chord_nonincreasing_outboard_of_max");
+  e["constraints"].erase("min_tip_chord_m");
+  e["constraints"].erase("max_root_chord_m");
+  const auto [path, o] = load("solidity-bad", e);
+  CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "must be > 0 (got 0)");
+  CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "needs the chord variable");
+}

@@ -516,6 +516,8 @@ void read_constraints(const json& j, Study& s, const Named& n, const std::option
   if (c.max_root_chord && chord && *c.max_root_chord < chord->lower)
     p.add(o.at("max_root_chord_m"), "cannot be met within /variables/chord/bounds_m " + number_pair(chord->lower, chord->upper) + " (got " +
                                         message_number(*c.max_root_chord) + ")");
+  c.max_local_solidity = ranged(o, "max_local_solidity", false, {0.0, 10.0, true});
+  if (o.member("max_local_solidity", false)) needs("max_local_solidity", n.chord, "chord");
   o.reject_unknown();
 }
 
@@ -595,6 +597,7 @@ void check_algorithm_takes_constraints(const Study& s, bool algorithm_known, Pro
   add(c.twist_nonincreasing, "twist_nonincreasing");
   add(c.min_tip_chord.has_value(), "min_tip_chord_m");
   add(c.max_root_chord.has_value(), "max_root_chord_m");
+  add(c.max_local_solidity.has_value(), "max_local_solidity");
   if (!algorithm_known || named.empty() || nlopt_takes_inequality_constraints(s.algorithm.name)) return;
   std::string valid;
   for (const auto& n : nlopt_algorithm_names())

@@ -6,6 +6,7 @@
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/control/power_curve.hpp"
+#include "hydrobem/core/constants.hpp"
 
 namespace hydrobem {
 
@@ -62,6 +63,8 @@ std::vector<std::string> constraint_names(const Study& s, const Parametrization&
       n.push_back("chord_nonincreasing@" + l.names[l.chord_begin + k + 1]);
   if (c.min_tip_chord) n.push_back("min_tip_chord_m");
   if (c.max_root_chord) n.push_back("max_root_chord_m");
+  if (c.max_local_solidity)
+    for (std::size_t k = 0; k < l.chord_count; ++k) n.push_back("max_local_solidity@" + l.names[l.chord_begin + k]);
   return n;
 }
 
@@ -145,6 +148,14 @@ Evaluation evaluate(const Study& s, const Parametrization& p, const std::vector<
       e.constraints.push_back(val(l.chord_begin + k + 1) - val(l.chord_begin + k));
   if (c.min_tip_chord) e.constraints.push_back(*c.min_tip_chord - val(l.chord_begin + l.chord_count - 1));
   if (c.max_root_chord) e.constraints.push_back(val(l.chord_begin) - *c.max_root_chord);
+  if (c.max_local_solidity) {
+    // c_k ≤ σ 2π r_k / B: linear in the control value, r_k at the control point (the hub's radius inside it).
+    const Blade& b = s.blade;
+    for (std::size_t k = 0; k < l.chord_count; ++k) {
+      const double r = std::max(s.variables.chord->r_over_R[k] * b.tip_radius, b.hub_radius);
+      e.constraints.push_back(val(l.chord_begin + k) - *c.max_local_solidity * 2.0 * pi * r / b.blades);
+    }
+  }
   return e;
 }
 

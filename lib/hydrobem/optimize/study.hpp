@@ -71,6 +71,8 @@ struct Constraints {
   bool chord_nonincreasing_outboard_of_max = false;
   bool twist_nonincreasing = false;
   std::optional<double> min_tip_chord, max_root_chord;  // m
+  // Local solidity B c/(2π r) at every chord control point (r = r/R · R, not inside the hub) at most this.
+  std::optional<double> max_local_solidity;
 };
 
 struct AlgorithmSettings {
