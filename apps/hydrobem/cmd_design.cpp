@@ -1,6 +1,5 @@
 // hydrobem design: the classical optimum rotor (model.md §9) at a design TSR, written as a blade file.
 #include <filesystem>
-#include <algorithm>
 #include <deque>
 #include <map>
 #include <memory>
@@ -82,10 +81,16 @@ int run(const DesignArgs& a) {
     s.alpha_design = *v * deg;
   }
   const auto spec = parse_spec(a.airfoils);
-  for (const auto& e : spec) {
+  for (std::size_t i = 0; i < spec.size(); ++i) {
+    const SpecEntry& e = spec[i];
     if (!fs::is_regular_file(e.file)) bad("--airfoils", "no such polar file '" + e.file + "'");
     s.airfoil_r_over_R.push_back(e.r_over_R);
     s.airfoils.push_back(io::read_polar(e.file));  // names the file and line on error
+    // Named by the file's stem, made unique: the blade file's names, and those of the blends made from them.
+    std::string name = fs::path(e.file).stem().string();
+    for (std::size_t k = 0; k < i; ++k)
+      if (s.airfoils[k].name == name) name += "_" + std::to_string(i + 1);
+    s.airfoils.back().name = name;
   }
   Problems problems;
   for (const auto& p : validate(s)) {
@@ -116,30 +121,19 @@ int run(const DesignArgs& a) {
               a.method + " --alpha-design " + a.alpha_design + " --elements " + std::to_string(a.elements) + " --fluid " + a.fluid +
               (a.rotational == "none" ? std::string() : " --rotational-correction " + a.rotational + " --rotational-tsr " + num(s.rotational_tsr));
   if (a.fluid == "freshwater") bf.fluid = {998.0, 1.0e-6, 2339.0, 101325.0, 9.81};  // 20 °C
-  // Airfoil paths relative to the output's directory; names from the files' stems, made unique. The
-  // blends go to <stem>_airfoils/ beside the blade file, so that it stands on its own.
+  // Airfoil paths relative to the output's directory; the blends go to <stem>_airfoils/ beside the blade
+  // file, so that it stands on its own.
   const fs::path out_dir = a.output == "-" ? fs::current_path() : fs::absolute(fs::path(a.output)).parent_path();
   const fs::path folder = fs::path(a.output).stem().string() + "_airfoils";
   std::deque<io::OutputFile> blend_files;  // committed with the blade file, after it is complete
   for (std::size_t i = 0; i < bf.blade.airfoils.size(); ++i) {
+    const Polar& p = bf.blade.airfoils[i];
     io::AirfoilRef ref;
-    Polar& p = bf.blade.airfoils[i];
+    ref.name = p.name;
     if (i < spec.size()) {
-      ref.name = fs::path(spec[i].file).stem().string();
-      for (const auto& other : bf.airfoils)
-        if (other.name == ref.name) ref.name += "_" + std::to_string(i + 1);
       ref.file = fs::relative(fs::absolute(spec[i].file), out_dir).generic_string();
-      p.name = ref.name;
     } else {
-      const Station& first = *std::find_if(bf.blade.stations.begin(), bf.blade.stations.end(),
-                                           [&](const Station& st) { return st.airfoil == i; });
-      const auto mix = design_airfoil(s, first.r / s.tip_radius);
-      ref.name = bf.airfoils[mix.lo].name + "_" + bf.airfoils[mix.lo + 1].name + p.name.substr(p.name.rfind("_w"));
       ref.file = (folder / (ref.name + ".json")).generic_string();
-      p.name = ref.name;
-      p.source = "hydrobem design: (1 - w) " + bf.airfoils[mix.lo].name + " + w " + bf.airfoils[mix.lo + 1].name +
-                 ", w = " + num(mix.w) + " (linear in r/R between " + num(s.airfoil_r_over_R[mix.lo]) + " and " +
-                 num(s.airfoil_r_over_R[mix.lo + 1]) + ")";
       if (blend_files.empty()) fs::create_directories(out_dir / folder);
       blend_files.emplace_back((out_dir / ref.file).string());
       blend_files.back().write(io::polar_json(p));

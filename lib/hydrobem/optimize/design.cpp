@@ -52,6 +52,9 @@ std::vector<std::size_t> station_polars(const DesignSettings& s, std::vector<Pol
     char weight[16];
     std::snprintf(weight, sizeof weight, "%.4f", m.w);
     p.name = s.airfoils[m.lo].name + "_" + s.airfoils[m.lo + 1].name + "_w" + weight;
+    p.source = "hydrobem design: (1 - w) " + s.airfoils[m.lo].name + " + w " + s.airfoils[m.lo + 1].name + ", w = " +
+               message_number(m.w) + " (linear in r/R between " + message_number(s.airfoil_r_over_R[m.lo]) + " and " +
+               message_number(s.airfoil_r_over_R[m.lo + 1]) + ")";
     const std::string base = p.name;
     for (int k = 2; std::any_of(airfoils.begin(), airfoils.end(), [&](const Polar& q) { return q.name == p.name; }); ++k)
       p.name = base + "_" + std::to_string(k);

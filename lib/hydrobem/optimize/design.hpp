@@ -37,8 +37,8 @@ std::vector<Problem> validate(const DesignSettings& s);
 
 // The optimum blade: stations with chord and twist (pitch 0) and "elements": "stations" (a valid
 // DesignSettings: validate() first). Its airfoils are the given ones, then one blended polar per station
-// that lies between two of them (polar/blend.hpp), named "<a>_<b>_w<weight>": each station is designed
-// and analysed with the polar it has.
+// that lies between two of them (polar/blend.hpp), named "<a>_<b>_w<weight>" with a `source` saying so:
+// each station is designed and analysed with the polar it has.
 Blade design_blade(const DesignSettings& s);
 
 // The pieces of design_blade, for tests and the optimiser's start.

@@ -92,12 +92,13 @@ Pose pose_at(const SimulationCase& c, double T) {
   return p;
 }
 
-// The wave kinematics at the rotor-frame point x at the pose's time: earth position, direct sum.
-WaveKinematics earth_kinematics(const WaveField& f, const Pose& p, double hub_depth, const double x[3], double T) {
+// The earth position (x along the current, y to port, z up from the mean surface) of the rotor-frame
+// point x at the pose.
+void earth_position(const Pose& p, double hub_depth, const double x[3], double X[3]) {
   const BodyKinematics& b = p.body;
-  double X[3];
-  for (int a = 0; a < 3; ++a) X[a] = b.offset[a] + b.rotation[a][0] * x[0] + b.rotation[a][1] * x[1] + b.rotation[a][2] * x[2];
-  return wave_kinematics(f, dot(X, p.ex), dot(X, p.ey), dot(X, p.ez) - hub_depth, T);
+  double M[3];
+  for (int a = 0; a < 3; ++a) M[a] = b.offset[a] + b.rotation[a][0] * x[0] + b.rotation[a][1] * x[1] + b.rotation[a][2] * x[2];
+  X[0] = dot(M, p.ex), X[1] = dot(M, p.ey), X[2] = dot(M, p.ez) - hub_depth;
 }
 
 // Earth-frame velocity to the rotor frame: u_r = Rᵀ (u e_x + v e_y + w e_z).
@@ -117,10 +118,7 @@ void grid_row(const WaveSampler& s, const Pose& p, double hub_depth, double T, s
   const double z_rotor = s.origin + static_cast<double>(row) * s.spacing;
   const auto earth = [&](double y, double X[3]) {
     const double x[3] = {s.tan_cone * std::sqrt(y * y + z_rotor * z_rotor), y, z_rotor};
-    double M[3];
-    for (int a = 0; a < 3; ++a)
-      M[a] = p.body.offset[a] + p.body.rotation[a][0] * x[0] + p.body.rotation[a][1] * x[1] + p.body.rotation[a][2] * x[2];
-    X[0] = dot(M, p.ex), X[1] = dot(M, p.ey), X[2] = dot(M, p.ez) - hub_depth;
+    earth_position(p, hub_depth, x, X);
   };
   double first[3], last[3];
   earth(s.origin, first);
@@ -221,9 +219,14 @@ std::vector<std::pair<std::size_t, long>> missing(const TimeLevels& L, long j_fi
   return out;
 }
 
+// Asked every step: no allocation, unlike missing().
 bool covers(const TimeLevels& L, double t) {
   const long j0 = floor_index(t, L.interval);
-  return missing(L, j0 - 1, j0 + 2).empty();
+  for (long j = j0 - 1; j <= j0 + 2; ++j) {
+    const std::size_t slot = slot_of(L, j);
+    if (!L.filled[slot] || L.level[slot] != j) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -348,7 +351,7 @@ void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, Wave
   const auto grid_missing = missing(w.grid, j0 - 1, j0 + 2);
   const double horizon = static_cast<double>(j0 + 1) * w.grid.interval;  // the grid's next level event
   const auto hub_missing = missing(w.hub, floor_index(t, w.hub.interval) - 1,
-                                   std::min(floor_index(std::max(t, horizon), w.hub.interval) + 2,
+                                   std::min(floor_index(horizon, w.hub.interval) + 2,
                                             floor_index(t, w.hub.interval) - 2 + static_cast<long>(w.hub.level.size())));
   if (grid_missing.empty() && hub_missing.empty()) return;
   std::vector<Pose> grid_pose, hub_pose;
@@ -367,7 +370,9 @@ void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, Wave
       const std::size_t l = item - grid_items;
       const double T = static_cast<double>(hub_missing[l].second) * w.hub.interval;
       const double x[3] = {0.0, 0.0, 0.0};
-      const WaveKinematics k = earth_kinematics(s.all, hub_pose[l], hub_depth, x, T);
+      double X[3];
+      earth_position(hub_pose[l], hub_depth, x, X);
+      const WaveKinematics k = wave_kinematics(s.all, X[0], X[1], X[2], T);
       double* out = w.hub.values[hub_missing[l].first].data();
       out[0] = k.elevation, out[1] = k.u, out[2] = k.w;
       to_rotor(hub_pose[l], k, out + 3);
