@@ -44,22 +44,9 @@ std::string num(double v) {
   return b;
 }
 
-// The issue's example study, its start RM1 by absolute path.
+// The issue's example study (studies/rm1-optimize/study.json), its start RM1 by absolute path.
 json rm1_study() {
-  json s = json::parse(R"({ "schema_version": 1,
-    "operating": { "speed_mps": 2.0, "tsr": 7.0 },
-    "model": { "tip_loss": true, "hub_loss": true, "high_induction": "buhl", "wake_rotation": true, "drag_in_induction": true },
-    "variables": {
-      "chord":    { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_m": [0.1, 2.0] },
-      "twist":    { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_deg": [-10, 40] },
-      "pitch_deg": { "bounds": [-10, 20] },
-      "tsr":      { "bounds": [3, 12] } },
-    "objective": "max-cp",
-    "constraints": { "ct_max": 0.85, "cavitation": { "sf": 1.0, "speeds_mps": [3.0] },
-                     "chord_nonincreasing_outboard_of_max": true, "twist_nonincreasing": true,
-                     "min_tip_chord_m": 0.1, "max_root_chord_m": 1.5 },
-    "algorithm": { "name": "LD_SLSQP", "xtol_rel": 1e-6, "max_evaluations": 5000, "multistart": 1, "seed": 1 },
-    "check_transients": { "current_step": -0.1, "rpm_step": -0.5 } })");
+  json s = json::parse(slurp(source_path("studies/rm1-optimize/study.json")));
   s["start"] = source_path("blades/rm1.json");
   return s;
 }

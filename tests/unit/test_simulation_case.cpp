@@ -9,6 +9,7 @@
 #include <string>
 
 #include "../support/input_files.hpp"
+#include "../support/json_input.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/profile_spec.hpp"
 #include "hydrobem/io/simulation_case.hpp"
@@ -23,14 +24,11 @@ using hydrobem::test::Outcome;
 using hydrobem::test::problem_list;
 using hydrobem::test::write_text;
 
-constexpr double rpm_to_rad_s = 2.0 * 3.14159265358979323846 / 60.0;
+using hydrobem::test::rpm_to_rad_s;
 
-// A fresh directory holding blade.json (RM1, polars by absolute path).
-fs::path case_dir(const std::string& name) {
-  const fs::path dir = hydrobem::test::fresh_dir("simulation-case", name);
-  write_text(dir / "blade.json", hydrobem::test::shipped_blade_json("rm1.json").dump(2));
-  return dir;
-}
+const hydrobem::test::JsonInput input{"simulation-case", "case.json",
+                                      [](const std::string& p) { hydrobem::io::read_simulation_case(p); }};
+fs::path case_dir(const std::string& name) { return input.dir(name); }
 
 // The smallest valid case: RM1 at a constant 13.369 rpm in 2 m/s for 10 s.
 json minimal() {
@@ -41,31 +39,13 @@ json minimal() {
           {"current_speed_mps", 2.0}};
 }
 
-Outcome read(const fs::path& p) {
-  return hydrobem::test::capture([&] { hydrobem::io::read_simulation_case(p.string()); });
-}
-
-// Writes c as case.json in dir and reads it.
-std::pair<fs::path, Outcome> load_in(const fs::path& dir, const json& c) {
-  const fs::path p = dir / "case.json";
-  write_text(p, c.dump(2));
-  return {p, read(p)};
-}
-
-std::pair<fs::path, Outcome> load(const std::string& name, const json& c) { return load_in(case_dir(name), c); }
+Outcome read(const fs::path& p) { return input.read(p); }
+std::pair<fs::path, Outcome> load_in(const fs::path& dir, const json& c) { return input.load_in(dir, c); }
+std::pair<fs::path, Outcome> load(const std::string& name, const json& c) { return input.load(name, c); }
 
 // minimal() with one change.
-json with(const std::string& pointer, const json& value) {
-  json c = minimal();
-  c[json::json_pointer(pointer)] = value;
-  return c;
-}
-
-json without(const std::string& key) {
-  json c = minimal();
-  c.erase(key);
-  return c;
-}
+json with(const std::string& pointer, const json& value) { return hydrobem::test::with(minimal(), pointer, value); }
+json without(const std::string& key) { return hydrobem::test::without(minimal(), "/" + key); }
 
 }  // namespace
 

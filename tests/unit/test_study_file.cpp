@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "../support/input_files.hpp"
+#include "../support/json_input.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/polar_file.hpp"
 #include "hydrobem/io/study_file.hpp"
@@ -29,14 +30,12 @@ using hydrobem::test::problem_list;
 using hydrobem::test::source;
 using hydrobem::test::write_text;
 
-constexpr double rpm_to_rad_s = 2.0 * 3.14159265358979323846 / 60.0;
+using hydrobem::test::rpm_to_rad_s;
+using hydrobem::test::with;
+using hydrobem::test::without;
 
-// A fresh directory holding blade.json (RM1, polars by absolute path; hub 20 m deep in 50 m of water).
-fs::path study_dir(const std::string& name) {
-  const fs::path dir = hydrobem::test::fresh_dir("study", name);
-  write_text(dir / "blade.json", hydrobem::test::shipped_blade_json("rm1.json").dump(2));
-  return dir;
-}
+const hydrobem::test::JsonInput input{"study", "study.json", [](const std::string& p) { hydrobem::io::read_study_file(p); }};
+fs::path study_dir(const std::string& name) { return input.dir(name); }
 
 // The smallest valid study: RM1's TSR free in [3, 12] from 7, at 2 m/s, for the best Cp.
 json minimal() {
@@ -47,23 +46,11 @@ json minimal() {
           {"objective", "max-cp"}};
 }
 
-// The issue's example study.
+// The issue's example study, as studies/rm1-optimize/study.json holds it, starting from the blade.json beside it.
 json example() {
-  return json::parse(R"({ "schema_version": 1,
-    "start": "blade.json",
-    "operating": { "speed_mps": 2.0, "tsr": 7.0 },
-    "model": { "tip_loss": true, "hub_loss": true, "high_induction": "buhl", "wake_rotation": true, "drag_in_induction": true },
-    "variables": {
-      "chord":    { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_m": [0.1, 2.0] },
-      "twist":    { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_deg": [-10, 40] },
-      "pitch_deg": { "bounds": [-10, 20] },
-      "tsr":      { "bounds": [3, 12] } },
-    "objective": "max-cp",
-    "constraints": { "ct_max": 0.85, "cavitation": { "sf": 1.0, "speeds_mps": [3.0] },
-                     "chord_nonincreasing_outboard_of_max": true, "twist_nonincreasing": true,
-                     "min_tip_chord_m": 0.1, "max_root_chord_m": 1.5 },
-    "algorithm": { "name": "LD_SLSQP", "xtol_rel": 1e-6, "max_evaluations": 5000, "multistart": 1, "seed": 1 },
-    "check_transients": { "current_step": -0.1, "rpm_step": -0.5 } })");
+  json s = json::parse(hydrobem::test::slurp(source("studies/rm1-optimize/study.json")));
+  s["start"] = "blade.json";
+  return s;
 }
 
 // A design start from two shipped NACA 44xx polars.
@@ -77,31 +64,10 @@ json design_block() {
             {{"r_over_R", 1.0}, {"file", source("blades/polars/naca44xx/naca4412.json").string()}}}}};
 }
 
-Outcome read(const fs::path& p) {
-  return hydrobem::test::capture([&] { hydrobem::io::read_study_file(p.string()); });
-}
-
-// Writes s as study.json in dir and reads it.
-std::pair<fs::path, Outcome> load_in(const fs::path& dir, const json& s) {
-  const fs::path p = dir / "study.json";
-  write_text(p, s.dump(2));
-  return {p, read(p)};
-}
-
-std::pair<fs::path, Outcome> load(const std::string& name, const json& s) { return load_in(study_dir(name), s); }
-
-// s with one change (by JSON pointer).
-json with(json s, const std::string& pointer, const json& value) {
-  s[json::json_pointer(pointer)] = value;
-  return s;
-}
+Outcome read(const fs::path& p) { return input.read(p); }
+std::pair<fs::path, Outcome> load_in(const fs::path& dir, const json& s) { return input.load_in(dir, s); }
+std::pair<fs::path, Outcome> load(const std::string& name, const json& s) { return input.load(name, s); }
 json with(const std::string& pointer, const json& value) { return with(minimal(), pointer, value); }
-
-json without(json s, const std::string& pointer) {
-  const json::json_pointer ptr(pointer);
-  s[ptr.parent_pointer()].erase(ptr.back());
-  return s;
-}
 
 hydrobem::Study read_good(const fs::path& dir, const json& s) {
   write_text(dir / "study.json", s.dump(2));
@@ -1036,49 +1002,30 @@ TEST_CASE("NLopt algorithms: the names come from the linked NLopt", "[optimize][
 }
 
 TEST_CASE("study file: a design start may carry a rotational correction - Du-Selig's lambda the design TSR by default", "[io][study]") {
-  {
+  const auto study = [](const json& correction) {
     json d = design_block();
-    d["rotational_correction"] = "du-selig";
-    json e = example();
-    e["constraints"].erase("cavitation");
+    d["rotational_correction"] = correction;
+    json e = without(example(), "/constraints/cavitation");  // the design block sets no hub depth
     e["start"] = {{"design", d}};
-    const hydrobem::Study s = read_good(study_dir("design-rc"), e);
-    CHECK(s.blade.rotational_correction == hydrobem::RotationalCorrection::du_selig);
-    CHECK(s.blade.rotational_tsr == 6.0);
-  }
-  {
-    json d = design_block();
-    d["rotational_correction"] = {{"method", "snel"}, {"tsr", 4.5}};
-    json e = example();
-    e["constraints"].erase("cavitation");
-    e["start"] = {{"design", d}};
-    const hydrobem::Study s = read_good(study_dir("design-rc-object"), e);
-    CHECK(s.blade.rotational_correction == hydrobem::RotationalCorrection::snel);
-    CHECK(s.blade.rotational_tsr == 4.5);
-  }
-  json d = design_block();
-  d["rotational_correction"] = "viterna";
-  json e = example();
-  e["constraints"].erase("cavitation");  // the design block sets no hub depth
-  e["start"] = {{"design", d}};
-  const auto [path, o] = load("design-rc-bad", e);
+    return e;
+  };
+  const hydrobem::Study a = read_good(study_dir("design-rc"), study("du-selig"));
+  CHECK(a.blade.rotational_correction == hydrobem::RotationalCorrection::du_selig);
+  CHECK(a.blade.rotational_tsr == 6.0);
+  const hydrobem::Study b = read_good(study_dir("design-rc-object"), study({{"method", "snel"}, {"tsr", 4.5}}));
+  CHECK(b.blade.rotational_correction == hydrobem::RotationalCorrection::snel);
+  CHECK(b.blade.rotational_tsr == 4.5);
+  const auto [path, o] = load("design-rc-bad", study("viterna"));
   CHECK_PROBLEM(path, o, "/start/design/rotational_correction", "must be \"none\", \"snel\" or \"du-selig\" (got \"viterna\")");
 }
 
 TEST_CASE("study file: max_local_solidity is read, needs the chord variable and a positive value", "[io][study]") {
-  {
-    json e = example();
-    e["constraints"]["max_local_solidity"] = 0.6;
-    const hydrobem::Study s = read_good(study_dir("solidity"), e);
-    REQUIRE(s.constraints.max_local_solidity.has_value());
-    CHECK(*s.constraints.max_local_solidity == 0.6);
-  }
-  json e = example();
-  e["constraints"]["max_local_solidity"] = 0;
+  const hydrobem::Study s = read_good(study_dir("solidity"), with(example(), "/constraints/max_local_solidity", 0.6));
+  REQUIRE(s.constraints.max_local_solidity.has_value());
+  CHECK(*s.constraints.max_local_solidity == 0.6);
+  json e = with(example(), "/constraints/max_local_solidity", 0);
   e["variables"].erase("chord");
-  e["constraints"].erase("chord_nonincreasing_outboard_of_max");
-  e["constraints"].erase("min_tip_chord_m");
-  e["constraints"].erase("max_root_chord_m");
+  for (const char* k : {"chord_nonincreasing_outboard_of_max", "min_tip_chord_m", "max_root_chord_m"}) e["constraints"].erase(k);
   const auto [path, o] = load("solidity-bad", e);
   CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "must be > 0 (got 0)");
   CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "needs the chord variable");
