@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/blade_file.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_file.hpp"
 #include "hydrobem/io/polar_write.hpp"
@@ -70,9 +71,12 @@ int run(const DesignArgs& a) {
   s.tip_radius = a.tip_radius;
   s.hub_radius = a.hub_radius;
   s.stations = a.elements;
-  s.rotational_correction = a.rotational == "du-selig" ? RotationalCorrection::du_selig
-                            : a.rotational == "snel"   ? RotationalCorrection::snel
-                                                       : RotationalCorrection::none;
+  {  // the blade file's words, read as the blade file reads them (CLI11 has checked the word)
+    Blade read;
+    Problems unused;
+    io::read_rotational_correction(nlohmann::json(a.rotational), "--rotational-correction", read, unused);
+    s.rotational_correction = read.rotational_correction;
+  }
   s.rotational_tsr = a.rotational_tsr > 0.0 ? a.rotational_tsr : a.tsr;
   s.method = a.method == "betz" ? DesignMethod::betz : DesignMethod::schmitz;
   if (a.alpha_design != "best-ld") {

@@ -18,6 +18,13 @@ namespace hydrobem::test {
 
 inline constexpr double deg_to_rad = 3.14159265358979323846 / 180.0;
 
+// The `where` of each problem, in order.
+inline std::vector<std::string> wheres(const std::vector<Problem>& problems) {
+  std::vector<std::string> out;
+  for (const auto& p : problems) out.push_back(p.where);
+  return out;
+}
+
 // HYDROBEM_SOURCE_DIR / rel.
 inline std::filesystem::path source(const std::string& rel) { return std::filesystem::path(HYDROBEM_SOURCE_DIR) / rel; }
 

@@ -7,6 +7,7 @@
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/optimize/design.hpp"
 #include "../support/glauert.hpp"
+#include "../support/input_files.hpp"
 #include "../support/rotors.hpp"
 
 using namespace hydrobem;
@@ -56,11 +57,7 @@ BemOptions lossless() {
   return o;
 }
 
-std::vector<std::string> wheres(const std::vector<Problem>& ps) {
-  std::vector<std::string> w;
-  for (const auto& p : ps) w.push_back(p.where);
-  return w;
-}
+using hydrobem::test::wheres;
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hydrobem/inflow/waves.hpp"
+#include "../support/input_files.hpp"
 
 using namespace hydrobem;
 using Catch::Contains;
@@ -55,11 +56,7 @@ double k_bisection(double w, double h) {
   return 0.5 * (lo + hi);
 }
 
-std::vector<std::string> fields(const std::vector<Problem>& p) {
-  std::vector<std::string> out;
-  for (const auto& x : p) out.push_back(x.where);
-  return out;
-}
+using hydrobem::test::wheres;
 
 }  // namespace
 
@@ -427,16 +424,16 @@ TEST_CASE("wave_problems names each bad field and passes good settings", "[waves
   s.frequencies = 6000;
   s.frequency_range = std::array<double, 2>{2.0, 1.0};
   const auto p = wave_problems(s, deep, 0.0);
-  CHECK(fields(p) == std::vector<std::string>{"hs_m", "tp_s", "gamma", "directions", "spreading_exponent", "frequencies", "frequency_range_rad_s"});
+  CHECK(wheres(p) == std::vector<std::string>{"hs_m", "tp_s", "gamma", "directions", "spreading_exponent", "frequencies", "frequency_range_rad_s"});
   CHECK(p[0].message == "must lie within [0, 30] (got 31)");
   CHECK(p[1].message == "must lie within (0, 100] (got 0)");
   CHECK(p[2].message == "must lie within [1, 20] (got 0.5)");
 
   const auto regular = wave_problems(sea(SpectrumKind::regular, -1.0, 120.0), deep, 0.0);
-  CHECK(fields(regular) == std::vector<std::string>{"height_m", "period_s"});
+  CHECK(wheres(regular) == std::vector<std::string>{"height_m", "period_s"});
   // Breaking: H = 3 m on a 3 s wave (L = g T²/2π = 14 m) is H/L = 0.21 > 1/7.
   const auto steep = wave_problems(sea(SpectrumKind::regular, 3.0, 3.0), deep, 0.0);
-  REQUIRE(fields(steep) == std::vector<std::string>{"height_m"});
+  REQUIRE(wheres(steep) == std::vector<std::string>{"height_m"});
   CHECK_THAT(steep[0].message, Contains("breaking limit"));
   CHECK(wave_problems(sea(SpectrumKind::regular, 1.9, 3.0), deep, 0.0).empty());  // H/L = 0.135
 
@@ -449,11 +446,11 @@ TEST_CASE("wave_problems names each bad field and passes good settings", "[waves
     WaveSettings t = tbl;
     t.table_omega = w;
     t.table_density = d;
-    CHECK(fields(wave_problems(t, deep, 0.0)) == std::vector<std::string>{"table"});
+    CHECK(wheres(wave_problems(t, deep, 0.0)) == std::vector<std::string>{"table"});
   }
   WaveSettings outside = tbl;  // S = 0 over the whole range
   outside.frequency_range = std::array<double, 2>{2.5, 4.0};
-  CHECK(fields(wave_problems(outside, deep, 0.0)) == std::vector<std::string>{"frequency_range_rad_s"});
+  CHECK(wheres(wave_problems(outside, deep, 0.0)) == std::vector<std::string>{"frequency_range_rad_s"});
   outside.frequency_range = std::array<double, 2>{1.9, 4.0};
   CHECK(wave_problems(outside, deep, 0.0).empty());
 }
@@ -463,7 +460,7 @@ TEST_CASE("wave_problems with Doppler: blocked components are named, with the wa
   WaveSettings s = sea(SpectrumKind::jonswap, 2.0, 7.0);
   s.doppler = true;
   const auto p = wave_problems(s, deep, -1.0);
-  REQUIRE(fields(p) == std::vector<std::string>{"doppler"});
+  REQUIRE(wheres(p) == std::vector<std::string>{"doppler"});
   CHECK_THAT(p[0].message, Contains("frequency_range_rad_s") && Contains("doppler off") && Contains("3.59"));
   CHECK(wave_problems(s, deep, 1.0).empty());  // following
   s.frequency_range = std::array<double, 2>{0.4, 2.4};
@@ -475,13 +472,13 @@ TEST_CASE("wave_problems with Doppler: blocked components are named, with the wa
   across.doppler = true;
   across.direction = two_pi / 4.0;
   across.directions = 10;
-  CHECK(fields(wave_problems(across, deep, 1.6)) == std::vector<std::string>{"doppler"});
+  CHECK(wheres(wave_problems(across, deep, 1.6)) == std::vector<std::string>{"doppler"});
   across.doppler = false;
   CHECK(wave_problems(across, deep, 1.6).empty());
   // A regular 2 s wave (π rad/s) against 1 m/s.
   WaveSettings r = sea(SpectrumKind::regular, 0.5, 2.0);
   r.doppler = true;
-  CHECK(fields(wave_problems(r, deep, -1.0)) == std::vector<std::string>{"doppler"});
+  CHECK(wheres(wave_problems(r, deep, -1.0)) == std::vector<std::string>{"doppler"});
   CHECK_THAT(wave_problems(r, deep, -1.0)[0].message, Contains("period_s"));
   r.directions = 10;  // a regular wave has its one direction, so no spread direction meets the current
   CHECK(wave_problems(r, deep, 1.0).empty());
