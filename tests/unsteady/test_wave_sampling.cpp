@@ -143,12 +143,14 @@ TEST_CASE("the hub channels follow a regular wave at the hub", "[unsteady][waves
   for (int it = 0; it < 50; ++it) k -= (g * k * std::tanh(k * h) - omega * omega) / (g * std::tanh(k * h) + g * k * h / std::pow(std::cosh(k * h), 2));
   const double z = -20.0;
   const double u_amp = 0.75 * omega * std::cosh(k * (z + h)) / std::sinh(k * h), w_amp = 0.75 * omega * std::sinh(k * (z + h)) / std::sinh(k * h);
+  // The hub's coarse levels are interpolated to an RMS error of 1e-5 of the amplitude (wave_sampling.hpp);
+  // the worst seen here is 1.0e-5.
   for (const Outputs& o : rows) {
     const double t = o[Channel::time];
     INFO("t " << t);
-    CHECK(o[Channel::surface_elevation_hub] == Approx(0.75 * std::cos(omega * t)).margin(1e-3 * 0.75));
-    CHECK(o[Channel::wave_u_hub] == Approx(u_amp * std::cos(omega * t)).margin(1e-3 * u_amp));
-    CHECK(o[Channel::wave_w_hub] == Approx(-w_amp * std::sin(omega * t)).margin(1e-3 * u_amp));  // w = ∂η/∂t at z = 0
+    CHECK(o[Channel::surface_elevation_hub] == Approx(0.75 * std::cos(omega * t)).margin(3e-5 * 0.75));
+    CHECK(o[Channel::wave_u_hub] == Approx(u_amp * std::cos(omega * t)).margin(3e-5 * u_amp));
+    CHECK(o[Channel::wave_w_hub] == Approx(-w_amp * std::sin(omega * t)).margin(3e-5 * u_amp));  // w = ∂η/∂t at z = 0
   }
 }
 
@@ -226,7 +228,7 @@ TEST_CASE("with body motion the grid moves with the rotor and still matches the 
   }
   INFO("worst velocity difference " << worst << " m/s against a largest velocity of " << scale << " m/s");
   CHECK(scale > 0.1);
-  CHECK(worst < 0.01 * scale);
+  CHECK(worst < 3e-3 * scale);  // the grid's RMS budget is 1e-3 of the standard deviation; 9.6e-4 of the peak seen
 }
 
 TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its row recurrences are exact)", "[unsteady][waves]") {
