@@ -2,6 +2,7 @@
 // Rules the JSON input files share (the simulate case file, the optimize study file): allowed intervals
 // whose violation names the bound, names from a fixed set listed in full, and files named by a file
 // (resolved by the caller, their own problems kept under their own names).
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -40,6 +41,18 @@ inline std::optional<double> in_range(std::optional<double> v, const Range& r, c
     return std::nullopt;
   }
   return v;
+}
+
+// [a, b]: exactly two finite numbers; nullopt (reported as "must be <form>") otherwise.
+inline std::optional<std::array<double, 2>> read_pair(const nlohmann::json& j, const std::string& where, const std::string& form,
+                                                      Problems& p) {
+  if (!j.is_array() || j.size() != 2) {
+    p.add(where, "must be " + form + " (got " + j.dump() + ")");
+    return std::nullopt;
+  }
+  const auto a = json_number(j[0], where + "/0", p), b = json_number(j[1], where + "/1", p);
+  if (!a || !b) return std::nullopt;
+  return std::array{*a, *b};
 }
 
 inline std::optional<double> ranged(JsonObject& o, const char* key, bool required, const Range& r) {

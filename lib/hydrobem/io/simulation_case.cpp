@@ -237,17 +237,13 @@ void read_summary(const json& j, std::optional<double> duration, SimulationCase&
   JsonObject o(j, "/summary", p);
   if (const json* w = o.member("window_s", false)) {
     const std::string where = o.at("window_s");
-    if (!w->is_array() || w->size() != 2) {
-      p.add(where, "must be [t0_s, t1_s] (got " + w->dump() + ")");
-    } else {
-      const auto t0 = json_number((*w)[0], where + "/0", p), t1 = json_number((*w)[1], where + "/1", p);
-      if (t0 && t1) {
-        const std::string got = " (got [" + message_number(*t0) + ", " + message_number(*t1) + "])";
-        if (!(*t0 >= 0.0)) p.add(where + "/0", "must be >= 0" + got);
-        else if (!(*t0 < *t1)) p.add(where, "must have t0 < t1" + got);
-        else if (duration && !(*t1 <= *duration)) p.add(where + "/1", "must be <= /time/duration_s = " + message_number(*duration) + got);
-        else c.summary_window = std::array{*t0, *t1};
-      }
+    if (const auto window = read_pair(*w, where, "[t0_s, t1_s]", p)) {
+      const auto [t0, t1] = *window;
+      const std::string got = " (got [" + message_number(t0) + ", " + message_number(t1) + "])";
+      if (!(t0 >= 0.0)) p.add(where + "/0", "must be >= 0" + got);
+      else if (!(t0 < t1)) p.add(where, "must have t0 < t1" + got);
+      else if (duration && !(t1 <= *duration)) p.add(where + "/1", "must be <= /time/duration_s = " + message_number(*duration) + got);
+      else c.summary_window = *window;
     }
   }
   o.reject_unknown();
@@ -337,15 +333,7 @@ WavesBlock read_waves(const json& j, const fs::path& dir, Problems& p) {
   const auto spreading_n = o.number("spreading_exponent", false);
   const auto frequencies = o.integer("frequencies", false);
   std::optional<std::array<double, 2>> range;
-  if (const json* r = o.member("frequency_range_rad_s", false)) {
-    const std::string where = o.at("frequency_range_rad_s");
-    if (!r->is_array() || r->size() != 2) {
-      p.add(where, "must be [lo, hi] in rad/s (got " + r->dump() + ")");
-    } else {
-      const auto lo = json_number((*r)[0], where + "/0", p), hi = json_number((*r)[1], where + "/1", p);
-      if (lo && hi) range = std::array{*lo, *hi};
-    }
-  }
+  if (const json* r = o.member("frequency_range_rad_s", false)) range = read_pair(*r, o.at("frequency_range_rad_s"), "[lo, hi] in rad/s", p);
   const auto spacing = choice<FrequencySpacing>(o, "discretisation", false,
                                                 {{"uniform", FrequencySpacing::uniform}, {"equal-energy", FrequencySpacing::equal_energy}});
   const auto jitter = o.boolean("frequency_jitter", false);

@@ -41,17 +41,6 @@ constexpr Range step_range{-0.9, 1.0, true, true};  // relative steps of check_t
 
 std::string number_pair(double a, double b) { return "[" + message_number(a) + ", " + message_number(b) + "]"; }
 
-// [a, b]: exactly two finite numbers; nullopt (reported) otherwise.
-std::optional<std::array<double, 2>> read_pair(const json& j, const std::string& where, const std::string& form, Problems& p) {
-  if (!j.is_array() || j.size() != 2) {
-    p.add(where, "must be " + form + " (got " + j.dump() + ")");
-    return std::nullopt;
-  }
-  const auto a = json_number(j[0], where + "/0", p), b = json_number(j[1], where + "/1", p);
-  if (!a || !b) return std::nullopt;
-  return std::array{*a, *b};
-}
-
 // "bounds": [lo, hi] with each inside `each` and lo < hi, converted by `to_si`.
 std::optional<Interval> read_bounds(JsonObject& o, const char* key, const Range& each, double to_si) {
   const json* m = o.member(key, true);
