@@ -159,10 +159,11 @@ Command add_optimize(CLI::App& root) {
       ->check(CLI::Range(0, 1024));
   app->add_flag("--progress", args->progress, "Progress on stderr (shown on a terminal anyway after 2 s)");
   app->footer(
-      "Variables are scaled to [0, 1] within their bounds; chord and twist are PCHIP between control points in r/R and\n"
-      "applied to the analysis elements. Gradient-based algorithms (LD_*) get central differences (step 1e-4 of each\n"
-      "bound's width) computed in parallel. The blade's polars are those of the start; best.json keeps twist without\n"
-      "the pitch (summary best.pitch_deg is what curve --pitch takes).");
+      "Variables are scaled to [0, 1] within their bounds; chord and twist are PCHIP between control points in r/R, at\n"
+      "the blade's stations. Gradient-based algorithms (LD_*) get central differences (step 1e-4 of each bound's\n"
+      "width) computed in parallel. Each design is evaluated as the blade it writes (the start's airfoils; a 3-D\n"
+      "correction and the 360-degree extension follow its chord); best.json keeps twist without the pitch (summary\n"
+      "best.pitch_deg is what curve --pitch takes).");
   return {app, [args] { return run(*args); }};
 }
 

@@ -3,11 +3,13 @@
 #include <omp.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/polar_file.hpp"
 #include "hydrobem/optimize/optimize.hpp"
 #include "../support/glauert.hpp"
 #include "../support/rotors.hpp"
@@ -247,5 +249,42 @@ TEST_CASE("the same study gives the same result on 1 and 2 threads", "[optimize]
   for (std::size_t k = 0; k < result[0].best_blade.stations.size(); ++k) {
     CHECK(result[0].best_blade.stations[k].chord == result[1].best_blade.stations[k].chord);
     CHECK(result[0].best_blade.stations[k].twist == result[1].best_blade.stations[k].twist);
+  }
+}
+
+TEST_CASE("when the polars follow the chord the optimiser's Cp is that of the blade it writes", "[optimize][rebuild]") {
+  // An XFoil table (α −10…25°: extended to 360° with AR = R/c(0.75R) when a rotor is built) under Du–Selig's
+  // correction (each element's c/r): both change with the chord, so each design is rebuilt from its blade.
+  // Its Cp must then be that of make_rotor(best blade), which is what `curve` computes from best.json; the
+  // start's polars with the best chord and twist set in place give another Cp.
+  const Polar xfoil = io::read_polar(std::string(HYDROBEM_SOURCE_DIR) + "/blades/polars/naca44xx/naca4415_re1.0e6.csv");
+  for (const bool between_stations : {false, true}) {
+    Study s;
+    s.name = "rebuild";
+    s.blade = linear_lift_blade(12);
+    s.blade.airfoils = {xfoil};
+    s.blade.rotational_correction = RotationalCorrection::du_selig;
+    s.blade.rotational_tsr = 3.0;
+    if (between_stations) s.blade.elements = ElementSpec{30, Spacing::cosine};
+    s.operating = {1.0, 3.0, std::nullopt, 0.0};
+    const std::vector<double> cps{0.1, 0.4, 0.7, 1.0};
+    s.variables.chord = ControlPoints{cps, 0.02, 0.4};
+    s.variables.twist = ControlPoints{cps, -10.0 * deg, 45.0 * deg};
+    s.algorithm.name = "LD_SLSQP";
+    s.algorithm.max_evaluations = 40;
+    const OptimizeResult r = optimize(s);
+    const Rotor written = make_rotor(r.best_blade);
+    const OperatingPoint op{1.0, r.best.tsr * 1.0 / written.disc_radius(), r.best.pitch};
+    const double cp = solve(written, s.env, op, s.model).cp;
+    Rotor stale = make_rotor(s.blade);
+    REQUIRE(stale.elements.size() == written.elements.size());
+    for (std::size_t i = 0; i < stale.elements.size(); ++i)
+      stale.elements[i].chord = written.elements[i].chord, stale.elements[i].twist = written.elements[i].twist;
+    const double cp_stale = solve(stale, s.env, op, s.model).cp;
+    INFO((between_stations ? "30 elements between 12 stations" : "12 stations as elements")
+         << ": start Cp " << r.start.cp << ", best " << r.best.cp << ", written " << cp << ", start's polars " << cp_stale);
+    CHECK(r.best.cp > r.start.cp + 0.01);
+    CHECK(cp == r.best.cp);
+    CHECK(std::abs(cp_stale - cp) > 1e-4);
   }
 }

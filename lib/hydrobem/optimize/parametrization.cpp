@@ -7,6 +7,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/interp.hpp"
 #include "hydrobem/core/pchip.hpp"
+#include "hydrobem/polar/viterna.hpp"
 
 namespace hydrobem {
 
@@ -60,6 +61,12 @@ Parametrization::Parametrization(const Study& s, Rotor start) : study_(s), start
   const std::vector<double> u = this->start();
   for (std::size_t k = 1; k < layout_.chord_count; ++k)
     if (u[layout_.chord_begin + k] > u[layout_.chord_begin + chord_peak_]) chord_peak_ = k;
+  const Blade& b = s.blade;
+  bool extended = false;  // some table gets its 360° extension when the rotor is built
+  for (const auto& p : b.airfoils)
+    for (const auto& t : p.tables) extended = extended || !covers_360(t);
+  between_stations_ = b.elements.interpolated() && (layout_.chord_count || layout_.twist_count);
+  polars_follow_chord_ = layout_.chord_count && (b.rotational_correction != RotationalCorrection::none || extended);
 }
 
 std::vector<double> Parametrization::start() const {
@@ -105,13 +112,19 @@ DesignPoint Parametrization::apply(const std::vector<double>& u) const {
 void Parametrization::apply(const std::vector<double>& u, DesignPoint& d) const {
   d.pitch = study_.operating.pitch;
   const double R = start_.tip_radius;
-  if (layout_.chord_count) {
-    const Pchip chord(study_.variables.chord->r_over_R, chord_values(u));
-    for (auto& e : d.rotor.elements) e.chord = chord(e.r / R);
-  }
-  if (layout_.twist_count) {
-    const Pchip twist(study_.variables.twist->r_over_R, twist_values(u));
-    for (auto& e : d.rotor.elements) e.twist = twist(e.r / R);
+  const bool rebuild = between_stations_ || (polars_follow_chord_ && d.built_for_chords != chord_values(u));
+  if (rebuild) {
+    d.rotor = make_rotor(blade(u));
+    d.built_for_chords = chord_values(u);
+  } else {
+    if (layout_.chord_count) {
+      const Pchip chord(study_.variables.chord->r_over_R, chord_values(u));
+      for (auto& e : d.rotor.elements) e.chord = chord(e.r / R);
+    }
+    if (layout_.twist_count) {
+      const Pchip twist(study_.variables.twist->r_over_R, twist_values(u));
+      for (auto& e : d.rotor.elements) e.twist = twist(e.r / R);
+    }
   }
   if (layout_.pitch) d.pitch = value(u, *layout_.pitch);
   const Operating& o = study_.operating;
