@@ -1019,6 +1019,30 @@ TEST_CASE("study file: a design start may carry a rotational correction - Du-Sel
   CHECK_PROBLEM(path, o, "/start/design/rotational_correction", "must be \"none\", \"snel\" or \"du-selig\" (got \"viterna\")");
 }
 
+TEST_CASE("study file: a design start's elements - its stations by default, or a count between them", "[io][study]") {
+  const auto study = [](const json* elements) {
+    json d = design_block();
+    if (elements) d["elements"] = *elements;
+    json e = without(example(), "/constraints/cavitation");  // the design block sets no hub depth
+    e["start"] = {{"design", d}};
+    return e;
+  };
+  const hydrobem::Study a = read_good(study_dir("design-el-default"), study(nullptr));
+  CHECK(a.blade.elements.source == hydrobem::Elements::Source::stations);
+  const json spec = {{"count", 45}, {"spacing", "cosine"}};
+  const hydrobem::Study b = read_good(study_dir("design-el-spec"), study(&spec));
+  REQUIRE(b.blade.elements.interpolated());
+  CHECK(b.blade.elements.spec.count == 45);
+  CHECK(b.blade.elements.spec.spacing == hydrobem::Spacing::cosine);
+  CHECK(b.blade.stations.size() == a.blade.stations.size());
+  const json word = "nodes";
+  const auto [path, o] = load("design-el-bad", study(&word));
+  CHECK_PROBLEM(path, o, "/start/design/elements", "must be \"stations\" or an object {\"count\", \"spacing\"} (got \"nodes\")");
+  const json zero = {{"count", 0}};
+  const auto [path0, o0] = load("design-el-zero", study(&zero));
+  CHECK_PROBLEM(path0, o0, "/start/design/elements/count", "must lie within [1, 10000] (got 0)");
+}
+
 TEST_CASE("study file: max_local_solidity is read, needs the chord variable and a positive value", "[io][study]") {
   const hydrobem::Study s = read_good(study_dir("solidity"), with(example(), "/constraints/max_local_solidity", 0.6));
   REQUIRE(s.constraints.max_local_solidity.has_value());

@@ -63,6 +63,27 @@ std::optional<std::string> depth_problem(double d) {
   return std::nullopt;
 }
 
+void read_elements(const json& e, const std::string& where, Blade& b, Problems& p) {
+  // "stations" | {"count": N, "spacing": "uniform" | "cosine"} (model.md §2).
+  if (e.is_string()) {
+    if (e.get<std::string>() == "stations") b.elements = Elements::stations();
+    else p.add(where, "must be \"stations\" or an object {\"count\", \"spacing\"} (got \"" + e.get<std::string>() + "\")");
+  } else if (e.is_object()) {
+    JsonObject eo(e, where, p);
+    ElementSpec spec;
+    spec.count = eo.integer("count", true).value_or(1);
+    if (const auto sp = eo.string("spacing", false)) {
+      if (*sp == "uniform") spec.spacing = Spacing::uniform;
+      else if (*sp == "cosine") spec.spacing = Spacing::cosine;
+      else p.add(where + "/spacing", "must be \"uniform\" or \"cosine\" (got \"" + *sp + "\")");
+    }
+    eo.reject_unknown();
+    b.elements = spec;
+  } else {
+    p.add(where, "must be \"stations\" or an object {\"count\", \"spacing\"} (got " + e.dump() + ")");
+  }
+}
+
 void read_rotational_correction(const json& rc, const std::string& where, Blade& b, Problems& p) {
   const auto method = [&](const std::string& m, const std::string& at) {
     if (m == "none") b.rotational_correction = RotationalCorrection::none;
@@ -167,26 +188,7 @@ BladeFile read_blade_file(const std::string& path) {
 
   if (const json* rc = root.member("rotational_correction", false)) read_rotational_correction(*rc, "/rotational_correction", b, p);
 
-  // "elements": "stations" | {"count": N, "spacing": "uniform" | "cosine"} (model.md §2).
-  if (const json* e = root.member("elements", false)) {
-    if (e->is_string()) {
-      if (e->get<std::string>() == "stations") b.elements = Elements::stations();
-      else p.add("/elements", "must be \"stations\" or an object {\"count\", \"spacing\"} (got \"" + e->get<std::string>() + "\")");
-    } else if (e->is_object()) {
-      JsonObject eo(*e, "/elements", p);
-      ElementSpec spec;
-      spec.count = eo.integer("count", true).value_or(1);
-      if (const auto sp = eo.string("spacing", false)) {
-        if (*sp == "uniform") spec.spacing = Spacing::uniform;
-        else if (*sp == "cosine") spec.spacing = Spacing::cosine;
-        else p.add("/elements/spacing", "must be \"uniform\" or \"cosine\" (got \"" + *sp + "\")");
-      }
-      eo.reject_unknown();
-      b.elements = spec;
-    } else {
-      p.add("/elements", "must be \"stations\" or an object {\"count\", \"spacing\"} (got " + e->dump() + ")");
-    }
-  }
+  if (const json* e = root.member("elements", false)) read_elements(*e, "/elements", b, p);
   root.reject_unknown();
 
   // Rules on the assembled blade (airfoils stand in by name until their polars are read). Fields the

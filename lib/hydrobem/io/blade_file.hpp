@@ -31,6 +31,9 @@ std::optional<std::string> depth_problem(double depth);
 // A "rotational_correction" value at `where` (model.md §2): "none" | "snel" | "du-selig" | {"method": ..., "tsr": λ},
 // into the blade's method and λ (unchanged where absent); problems added, naming `where`.
 void read_rotational_correction(const nlohmann::json& value, const std::string& where, Blade& b, Problems& p);
+// An "elements" value at `where` (model.md §2): "stations" | {"count": N, "spacing": "uniform" | "cosine"},
+// into the blade's elements; problems added, naming `where` (the count's range is validate()'s).
+void read_elements(const nlohmann::json& value, const std::string& where, Blade& b, Problems& p);
 
 // Parses, validates (every problem collected) and loads the polars it names.
 BladeFile read_blade_file(const std::string& path);

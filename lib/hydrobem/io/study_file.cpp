@@ -141,6 +141,9 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
     d.rotational_correction = read.rotational_correction;
     d.rotational_tsr = read.rotational_tsr;
   }
+  Blade elements;  // the designed blade's analysis elements; its stations by default
+  elements.elements = Elements::stations();
+  if (const json* e = o.member("elements", false)) read_elements(*e, o.at("elements"), elements, p);
   if (const auto f = choice<Fluid>(o, "fluid", false, {{"seawater", Fluid{}}, {"freshwater", fresh_water()}})) s.env.fluid = *f;
   const auto depth = [&](const char* key) {
     const auto v = o.number(key, false);
@@ -160,12 +163,17 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
   if (p.list().size() != before) return;
   try {
     s.blade = design_blade(d);
+    s.blade.elements = elements.elements;
   } catch (const InputError& e) {
     for (const auto& prob : e.problems()) p.add(design_pointer(base, prob.where), prob.message);
     return;
   }
   // The designed blade must be one every command accepts (a low TSR can ask for chords beyond the radius).
-  for (const auto& prob : validate(s.blade)) p.add(base, "the designed blade breaks a blade-file rule: " + prob.where + ": " + prob.message);
+  // The elements are the block's own key; any other rule is the design's doing.
+  for (const auto& prob : validate(s.blade)) {
+    if (prob.where.rfind("/elements", 0) == 0) p.add(base + prob.where, prob.message);
+    else p.add(base, "the designed blade breaks a blade-file rule: " + prob.where + ": " + prob.message);
+  }
   const ViternaOptions extension = default_extension(s.blade);
   for (std::size_t i = 0; i < d.airfoils.size(); ++i)
     for (std::size_t t = 0; t < d.airfoils[i].tables.size(); ++t)
