@@ -380,7 +380,7 @@ TEST_CASE("studies: plot.py without matplotlib says what to install in one line"
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("hydrobem-studies-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  for (const std::string study : {"rm1-yaw", "rm1-power-curve", "transients-rm1"}) {
+  for (const std::string study : {"rm1-yaw", "rm1-power-curve", "transients-rm1", "waves", "thesis-reproduction"}) {
     const fs::path err = dir / (study + ".err");
     const std::string cmd = py + " -I -S '" + HYDROBEM_SOURCE_DIR + "/studies/" + study + "/plot.py' >/dev/null 2>'" +
                             err.string() + "' </dev/null";
