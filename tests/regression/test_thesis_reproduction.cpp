@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -264,4 +265,29 @@ TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling 
   CHECK(channel(disc, Channel::tilt_moment, true) == Approx(23.2812).epsilon(rel));
   CHECK(channel(across, Channel::power, true) == Approx(229.419).epsilon(rel));
   CHECK(channel(across, Channel::fy, true) == Approx(24.4252).epsilon(rel));
+
+  // An independent bound (README): σ(P) lies between σ(u) times the steady slope dP/dU at 41.76 rpm (the
+  // wake keeps up) and σ(u) times the frozen-wake slope (the first step after a ±0.05 m/s current step).
+  const auto& m = snmrec();
+  const auto steady_power = [&](double speed) {
+    return solve(m.rotor, m.env, OperatingPoint{speed, 41.76 * rpm, 0.0, 0.0, 0.0}, thesis_model()).power;
+  };
+  const double steady_slope = (steady_power(U + 0.05) - steady_power(U - 0.05)) / 0.1;
+  const auto frozen_power = [](double du) {
+    SimulationCase c = study_case("current_step");
+    c.initial_wake = InitialWake::steady;
+    c.time.duration = 0.2;
+    c.current_speed = Schedule{{0.0, 0.1}, {U, U + du}, Interpolation::step};
+    c.summary_window = std::array<double, 2>{0.0, 0.2};
+    const SimulationSummary s = simulate(c);
+    REQUIRE(s.events.size() == 1);
+    return s.events.front().power.value_after;
+  };
+  const double frozen_slope = (frozen_power(0.05) - frozen_power(-0.05)) / 0.1;
+  CHECK(steady_slope == Approx(12389.3).epsilon(rel));
+  CHECK(frozen_slope == Approx(19675.7).epsilon(rel));
+  const double su = channel(hub, Channel::wave_u_hub, true), sp = channel(hub, Channel::power, true);
+  INFO("sigma(P) " << sp << " W between " << steady_slope * su << " and " << frozen_slope * su << " W");
+  CHECK(sp > steady_slope * su);
+  CHECK(sp < frozen_slope * su);
 }
