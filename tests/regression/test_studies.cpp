@@ -21,6 +21,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/inflow/resource.hpp"
 #include "hydrobem/io/blade_file.hpp"
+#include "../support/rotors.hpp"
 
 #ifndef HYDROBEM_SOURCE_DIR  // set by tests/CMakeLists.txt; this only lets the file compile on its own
 #define HYDROBEM_SOURCE_DIR "."
@@ -33,20 +34,9 @@ namespace {
 constexpr double rel = 1e-3;  // tolerance on every headline number
 constexpr double rpm = 2.0 * pi / 60.0;  // rad/s per rpm
 
-struct Rm1 {
-  io::BladeFile file;
-  Rotor rotor;
-  Environment env;
-};
-
 // blades/rm1.json as the CLI loads it: the file's fluid and site (hub depth 20 m), uniform current.
-const Rm1& rm1() {
-  static const Rm1 r = [] {
-    Rm1 x{io::read_blade_file(std::string(HYDROBEM_SOURCE_DIR) + "/blades/rm1.json"), {}, {}};
-    x.rotor = make_rotor(x.file.blade);
-    x.env = Environment{x.file.fluid, x.file.site, {}};
-    return x;
-  }();
+const test::ShippedRotor& rm1() {
+  static const test::ShippedRotor r = test::shipped_rotor("rm1");
   return r;
 }
 

@@ -20,6 +20,7 @@
 #include "hydrobem/io/blade_file.hpp"
 #include "hydrobem/io/simulation_case.hpp"
 #include "hydrobem/unsteady/run.hpp"
+#include "../support/rotors.hpp"
 
 #ifndef HYDROBEM_SOURCE_DIR  // set by tests/CMakeLists.txt; this only lets the file compile on its own
 #define HYDROBEM_SOURCE_DIR "."
@@ -41,19 +42,8 @@ struct OneThread {  // results are the same for any thread count; ctest runs two
   ~OneThread() { omp_set_num_threads(previous); }
 };
 
-struct Snmrec {
-  io::BladeFile file;
-  Rotor rotor;
-  Environment env;
-};
-
-const Snmrec& snmrec() {
-  static const Snmrec s = [] {
-    Snmrec x{io::read_blade_file(std::string(HYDROBEM_SOURCE_DIR) + "/blades/snmrec-3m.json"), {}, {}};
-    x.rotor = make_rotor(x.file.blade);
-    x.env = Environment{x.file.fluid, x.file.site, {}};
-    return x;
-  }();
+const test::ShippedRotor& snmrec() {
+  static const test::ShippedRotor s = test::shipped_rotor("snmrec-3m");
   return s;
 }
 

@@ -4,12 +4,26 @@
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/geometry/rotor.hpp"
+#include "hydrobem/inflow/environment.hpp"
 #include "hydrobem/io/blade_file.hpp"
 
 namespace hydrobem::test {
 
 inline io::BladeFile shipped(const std::string& name) {
   return io::read_blade_file(std::string(HYDROBEM_SOURCE_DIR) + "/blades/" + name + ".json");
+}
+
+// A shipped blade file as the CLI loads it: its rotor, and its fluid and site in a uniform current.
+struct ShippedRotor {
+  io::BladeFile file;
+  Rotor rotor;
+  Environment env;
+};
+inline ShippedRotor shipped_rotor(const std::string& name) {
+  ShippedRotor x{shipped(name), {}, {}};
+  x.rotor = make_rotor(x.file.blade);
+  x.env = Environment{x.file.fluid, x.file.site, {}};
+  return x;
 }
 
 // cl = 2π α on the whole circle (no stall), cd = cd0: the classical thin-airfoil polar.
