@@ -26,7 +26,7 @@ struct DesignPoint {
   Rotor rotor;
   double tsr = 0.0;    // at the operating speed
   double pitch = 0.0;  // rad
-  // The chord control values the rotor was last rebuilt for (Parametrization::rebuilds): a design that
+  // The chord control values the rotor was last rebuilt for (Parametrization::apply): a design that
   // changes only twist, pitch or TSR keeps its elements' polars.
   std::vector<double> built_for_chords;
 };
@@ -39,14 +39,12 @@ class Parametrization {
   // clamped into the bounds.
   std::vector<double> start() const;
   DesignPoint apply(const std::vector<double>& u) const;
-  // The same into `d`, whose rotor is a copy of the start's (its elements' polars are not copied again,
-  // unless they depend on the chord: see rebuilds()).
+  // The same into `d`, whose rotor is a copy of the start's. The rotor is rebuilt from blade(u), as the
+  // commands build it from best.json, always when the elements lie between stations, and when the chord
+  // changes and the polars depend on it (a rotational correction with each element's c/r, a 360° extension
+  // with AR = R/c(0.75R), model.md §2). Otherwise the elements' chord and twist are set in place, which is
+  // the same rotor without copying the elements' polars again.
   void apply(const std::vector<double>& u, DesignPoint& d) const;
-  // Whether a design's rotor is rebuilt from blade(u), as the commands build it from best.json: always when
-  // the elements lie between stations, and when chord varies and the polars depend on it (a rotational
-  // correction with each element's c/r, a 360° extension with AR = R/c(0.75R), model.md §2). Otherwise
-  // the elements' chord and twist are set in place, which is the same rotor.
-  bool rebuilds() const { return between_stations_ || polars_follow_chord_; }
   // The study's blade with chord and twist of u at its stations (twist without the pitch): best.json.
   Blade blade(const std::vector<double>& u) const;
   // Physical values (history units: m, deg, deg, λ or rpm).
