@@ -4,10 +4,7 @@
 # best blade re-checked with curve and loads. See README.md.
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-[ -x build/bin/hydrobem ] || ./bootstrap.sh build
-hb=build/bin/hydrobem
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 out=studies/rm1-optimize/results
 mkdir -p "$out/compare"
 

@@ -4,10 +4,7 @@
 # See README.md.
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-[ -x build/bin/hydrobem ] || ./bootstrap.sh build
-hb=build/bin/hydrobem
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 out=studies/rm1-power-curve/results
 mkdir -p "$out"
 
@@ -38,10 +35,5 @@ trap 'rm -rf "$scratch"' EXIT
 "$hb" curve blades/rm1.json --rpm 11.5 --pitch 0 --speed 1.9:1.92:0.0005 -o "$out/rated_knee.csv"
 
 # 4. Figure (matplotlib lives in the system Python).
-py=python3
-[ -x /usr/bin/python3 ] && py=/usr/bin/python3
-if ! command -v "$py" >/dev/null; then
-  echo "rm1-power-curve: plot skipped: no python3; install it with \`apt-get install python3 python3-matplotlib\`" >&2
-  exit 1
-fi
+need_python "plot"
 "$py" "$study/plot.py"  # without matplotlib: one line saying what to install, exit 1

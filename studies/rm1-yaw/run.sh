@@ -3,10 +3,7 @@
 # design TSR, with the Pitt–Peters skewed-wake correction (default) and without it. See README.md.
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-[ -x build/bin/hydrobem ] || ./bootstrap.sh build
-hb=build/bin/hydrobem
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 out=studies/rm1-yaw/results
 mkdir -p "$out"
 
@@ -23,10 +20,5 @@ echo "rm1-yaw: design TSR at 2 m/s = $tsr" >&2
 "$hb" curve blades/rm1.json --speed 2 --tsr 6:8:0.02 --pitch 0 --yaw 30 -o "$out/tsr_sweep_yaw30.csv"
 
 # 4. Figure (matplotlib lives in the system Python).
-py=python3
-[ -x /usr/bin/python3 ] && py=/usr/bin/python3
-if ! command -v "$py" >/dev/null; then
-  echo "rm1-yaw: plot skipped: no python3; install it with \`apt-get install python3 python3-matplotlib\`" >&2
-  exit 1
-fi
+need_python "plot"
 "$py" "$study/plot.py"  # without matplotlib: one line saying what to install, exit 1

@@ -8,16 +8,7 @@
 # the same for any count).
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-build=${HYDROBEM_BUILD:-build}
-if [ "$build" = build ]; then
-  [ -x build/bin/hydrobem ] || ./bootstrap.sh build
-elif [ ! -x "$build/bin/hydrobem" ]; then
-  echo "thesis-reproduction: no $build/bin/hydrobem; build it first (cmake --build $build)" >&2
-  exit 1
-fi
-hb="$build/bin/hydrobem"
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 threads=${HYDROBEM_THREADS:-0}
 out=studies/thesis-reproduction/results
 rm -rf "$out"
@@ -170,7 +161,5 @@ echo "thesis-reproduction: waves done (${SECONDS} s)" >&2
 
 # 6. Tables (results/*.csv, Markdown on stdout) and plots.
 python3 "$study/summarize.py" > "$out/tables.md"
-py=python3  # matplotlib lives in the system Python
-[ -x /usr/bin/python3 ] && py=/usr/bin/python3
 "$py" "$study/plot.py"
 echo "thesis-reproduction: done in ${SECONDS} s; tables in $out/tables.md" >&2

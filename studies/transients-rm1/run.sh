@@ -10,16 +10,7 @@
 #   HYDROBEM_BUILD=build-release studies/transients-rm1/run.sh
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-build=${HYDROBEM_BUILD:-build}
-if [ "$build" = build ]; then
-  [ -x build/bin/hydrobem ] || ./bootstrap.sh build
-elif [ ! -x "$build/bin/hydrobem" ]; then
-  echo "transients-rm1: no $build/bin/hydrobem; build it first (cmake --build $build)" >&2
-  exit 1
-fi
-hb="$build/bin/hydrobem"
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 # One thread per run by default (the outputs are the same for any count): the convergence runs go side by
 # side instead, which keeps the cores busy without OpenMP's spinning threads competing on a loaded machine.
 threads=${HYDROBEM_THREADS:-1}
@@ -109,11 +100,6 @@ for f in 0.5 2; do
 done
 
 # 6. Tables (standard library only) and figure (matplotlib lives in the system Python).
-py=python3
-[ -x /usr/bin/python3 ] && py=/usr/bin/python3
-if ! command -v "$py" >/dev/null; then
-  echo "transients-rm1: tables and plot skipped: no python3; install it with \`apt-get install python3 python3-matplotlib\`" >&2
-  exit 1
-fi
+need_python "tables and plot"
 "$py" "$study/summarize.py" "$scratch"  # writes results/settling.csv and results/convergence.csv, prints both
 "$py" "$study/plot.py"  # without matplotlib: one line saying what to install, exit 1

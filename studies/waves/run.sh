@@ -8,10 +8,7 @@
 # Uses build/bin/hydrobem (built with ./bootstrap.sh build when missing); HYDROBEM_THREADS=N (default 2).
 set -euo pipefail
 study="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-root="$(cd "$study/../.." && pwd)"
-cd "$root"
-[ -x build/bin/hydrobem ] || ./bootstrap.sh build
-hb=build/bin/hydrobem
+. "$study/../common.sh"  # root (the working directory), hb (HYDROBEM_BUILD=DIR), py, need_python
 threads=${HYDROBEM_THREADS:-2}
 out=studies/waves/results
 rm -rf "$out"
@@ -55,6 +52,4 @@ with open(f"{out}/power_100s.csv", "w", newline="") as f:
         w.writerow([cols[0][k]["time_s"]] + [c[k]["power_W"] for c in cols])
 PY
 python3 studies/waves/summarize.py
-py=python3  # matplotlib lives in the system Python
-[ -x /usr/bin/python3 ] && py=/usr/bin/python3
 "$py" studies/waves/plot.py
