@@ -134,16 +134,15 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
     }
   }
   d.stations = o.integer("stations", false).value_or(d.stations);
-  if (const json* rc = o.member("rotational_correction", false)) {
-    Blade read;
-    read.rotational_tsr = d.tsr;  // Du–Selig's λ: the design TSR unless given (as the design command)
-    read_rotational_correction(*rc, o.at("rotational_correction"), read, p);
-    d.rotational_correction = read.rotational_correction;
-    d.rotational_tsr = read.rotational_tsr;
-  }
-  Blade elements;  // the designed blade's analysis elements; its stations by default
-  elements.elements = Elements::stations();
-  if (const json* e = o.member("elements", false)) read_elements(*e, o.at("elements"), elements, p);
+  // The block's blade-file keys, read by the blade file's readers: Du–Selig's λ the design TSR unless given
+  // (as the design command), the stations as the elements unless given.
+  Blade read;
+  read.rotational_tsr = d.tsr;
+  read.elements = Elements::stations();
+  if (const json* rc = o.member("rotational_correction", false)) read_rotational_correction(*rc, o.at("rotational_correction"), read, p);
+  if (const json* e = o.member("elements", false)) read_elements(*e, o.at("elements"), read, p);
+  d.rotational_correction = read.rotational_correction;
+  d.rotational_tsr = read.rotational_tsr;
   if (const auto f = choice<Fluid>(o, "fluid", false, {{"seawater", Fluid{}}, {"freshwater", fresh_water()}})) s.env.fluid = *f;
   const auto depth = [&](const char* key) {
     const auto v = o.number(key, false);
@@ -163,7 +162,7 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
   if (p.list().size() != before) return;
   try {
     s.blade = design_blade(d);
-    s.blade.elements = elements.elements;
+    s.blade.elements = read.elements;
   } catch (const InputError& e) {
     for (const auto& prob : e.problems()) p.add(design_pointer(base, prob.where), prob.message);
     return;
