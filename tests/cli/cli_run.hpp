@@ -1,5 +1,7 @@
 #pragma once
 // Runs the built hydrobem CLI for tests: exit code, stdout and stderr captured.
+#include <algorithm>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -37,5 +39,21 @@ struct Table {
   double number(std::size_t row, const std::string& name) const;
 };
 Table table(const std::string& csv);
+
+// Slice k of `of` of a list of bad inputs, in its order (so one test case stays short).
+template <class T>
+std::vector<T> slice(const std::vector<T>& all, std::size_t k, std::size_t of) {
+  const std::size_t n = (all.size() + of - 1) / of, begin = std::min(all.size(), k * n), end = std::min(all.size(), begin + n);
+  return {all.begin() + static_cast<std::ptrdiff_t>(begin), all.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
+// Whether the items' `name`s differ (they become directory names).
+template <class T>
+bool distinct_names(const std::vector<T>& items) {
+  std::vector<std::string> names;
+  for (const auto& i : items) names.push_back(i.name);
+  std::sort(names.begin(), names.end());
+  return std::adjacent_find(names.begin(), names.end()) == names.end();
+}
 
 }  // namespace hydrobem::test

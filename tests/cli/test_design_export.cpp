@@ -96,6 +96,7 @@ TEST_CASE("cli design: a rotational correction is written to the blade, lambda t
   CHECK(a["rotational_correction"]["method"] == "du-selig");
   CHECK(a["rotational_correction"]["tsr"] == 6.0);
   CHECK(b["rotational_correction"]["method"] == "snel");
+  CHECK(b["rotational_correction"]["tsr"] == 5.0);
   CHECK_THAT(a["source"].get<std::string>(), Contains("--rotational-correction du-selig --rotational-tsr 6"));
   CHECK(run_cli("curve " + q(dir + "/a.json") + " --tsr 6").exit_code == 0);
   const auto bad = run_cli(base + " --rotational-correction airfoilprep -o " + q(dir + "/c.json"), source_path("blades"));

@@ -295,7 +295,7 @@ std::vector<BadStudy> bad_studies() {
 
 TEST_CASE("optimize: bad study files exit 2 naming the file and the pointer, before any evaluation and output",
           "[cli][optimize][errors]") {
-  CHECK(bad_studies().size() >= 15);  // the acceptance 6 (the reader's unit tests add more)
+  CHECK(bad_studies().size() >= 15);  // classes of fault tested here (the reader's unit tests add more)
   for (const auto& b : bad_studies()) {
     DYNAMIC_SECTION(b.name) {
       const std::string dir = temp_dir("optimize-bad");

@@ -24,7 +24,9 @@ using nlohmann::json;
 using hydrobem::test::parse_csv;
 using Series = hydrobem::test::Table;
 constexpr auto series = hydrobem::test::table;
+using hydrobem::test::distinct_names;
 using hydrobem::test::run_cli;
+using hydrobem::test::slice;
 using hydrobem::test::slurp;
 using hydrobem::test::source_path;
 using hydrobem::test::temp_dir;
@@ -193,13 +195,6 @@ std::string write_bad_case(const BadCase& b, const std::string& tag) {
   return dir;
 }
 
-// Slice k of 4 of bad_cases(), in its order.
-std::vector<BadCase> bad_case_slice(std::size_t k) {
-  const auto all = bad_cases();
-  const std::size_t n = (all.size() + 3) / 4, begin = std::min(all.size(), k * n), end = std::min(all.size(), begin + n);
-  return {all.begin() + static_cast<std::ptrdiff_t>(begin), all.begin() + static_cast<std::ptrdiff_t>(end)};
-}
-
 // Runs every bad case of `cases` twice: with -o and --summary targets that do not exist (absolute paths; they
 // must not exist afterwards, no temporary left) and with existing targets (relative paths, run in the case's
 // directory, 2 threads; their bytes must be untouched).
@@ -257,27 +252,24 @@ TEST_CASE("simulate cli: the small valid case runs and writes both outputs (cont
 TEST_CASE("simulate cli: there are at least 15 classes of bad case file - with distinct names", "[cli][simulate][errors]") {
   const auto cases = bad_cases();
   CHECK(cases.size() >= 15);
-  std::vector<std::string> names;
-  for (const auto& b : cases) names.push_back(b.name);
-  std::sort(names.begin(), names.end());
-  CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
+  CHECK(distinct_names(cases));
 }
 
 // Four slices of bad_cases(), each run with new and with existing targets (each slice well under 2 s).
 TEST_CASE("simulate cli: bad case files 1 of 4 (types, time) exit 2 naming the pointer - outputs untouched", "[cli][simulate][errors]") {
-  check_bad_cases(bad_case_slice(0));
+  check_bad_cases(slice(bad_cases(), 0, 4));
 }
 
 TEST_CASE("simulate cli: bad case files 2 of 4 (schedules, unknown keys, blade file) exit 2 naming the pointer - outputs untouched", "[cli][simulate][errors]") {
-  check_bad_cases(bad_case_slice(1));
+  check_bad_cases(slice(bad_cases(), 1, 4));
 }
 
 TEST_CASE("simulate cli: bad case files 3 of 4 (rotor speed, enumerations, ranges) exit 2 naming the pointer - outputs untouched", "[cli][simulate][errors]") {
-  check_bad_cases(bad_case_slice(2));
+  check_bad_cases(slice(bad_cases(), 2, 4));
 }
 
 TEST_CASE("simulate cli: bad case files 4 of 4 (summary window, motion and shear tables, schema, JSON) exit 2 naming the file - outputs untouched", "[cli][simulate][errors]") {
-  check_bad_cases(bad_case_slice(3));
+  check_bad_cases(slice(bad_cases(), 3, 4));
 }
 
 TEST_CASE("simulate cli: a missing case file exits 2 naming it", "[cli][simulate][errors]") {

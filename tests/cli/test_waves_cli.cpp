@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "../support/input_files.hpp"
+#include "../support/json_input.hpp"
+#include "../support/numerics.hpp"
 #include "cli_run.hpp"
 
 namespace {
@@ -24,7 +26,11 @@ using nlohmann::json;
 using hydrobem::test::run_cli;
 using hydrobem::test::slurp;
 using hydrobem::test::source_path;
+using hydrobem::test::distinct_names;
+using hydrobem::test::slice;
 using hydrobem::test::temp_dir;
+using hydrobem::test::with;
+using hydrobem::test::without;
 using hydrobem::test::write_text;
 
 constexpr double pi = 3.14159265358979323846;
@@ -53,18 +59,7 @@ const json regular = {{"spectrum", "regular"}, {"height_m", 1.0}, {"period_s", 6
 const json table_spectrum = {{"table", "S.csv"}};
 const std::string good_table = "omega_rad_s,density_m2s\n0.5,0\n0.9,0.6\n1.3,0.2\n2.5,0\n";
 
-// k with ω² = g k tanh(k h): Newton from the deep-water k, to round-off.
-double wavenumber(double omega, double depth) {
-  double k = omega * omega / g;
-  for (int i = 0; i < 50; ++i) {
-    const double t = std::tanh(k * depth);
-    const double f = g * k * t - omega * omega, df = g * t + g * k * depth * (1.0 - t * t);
-    const double step = f / df;
-    k -= step;
-    if (std::fabs(step) < 1e-15 * k) break;
-  }
-  return k;
-}
+double wavenumber(double omega, double depth) { return hydrobem::test::wavenumber_newton(omega, depth, g); }
 
 // ---------------------------------------------------------------------------------------------
 // Bad waves blocks
@@ -81,40 +76,32 @@ struct BadWaves {
 };
 
 std::vector<BadWaves> bad_blocks() {
-  const auto with = [](json b, const std::string& key, const json& v) {
-    b[key] = v;
-    return b;
-  };
-  const auto without = [](json b, const std::string& key) {
-    b.erase(key);
-    return b;
-  };
   return {
-      {"no spectrum", without(jonswap, "spectrum"), "/waves/spectrum", "is required"},
-      {"unknown spectrum", with(jonswap, "spectrum", "bretschneider"), "/waves/spectrum",
+      {"no spectrum", without(jonswap, "/spectrum"), "/waves/spectrum", "is required"},
+      {"unknown spectrum", with(jonswap, "/spectrum", "bretschneider"), "/waves/spectrum",
        R"(must be "jonswap", "pierson-moskowitz", "regular" or {"table": "FILE.csv"} (got "bretschneider"))"},
-      {"unknown key", with(jonswap, "Hs", 2), "/waves/Hs", "unknown key"},
-      {"hs_m with a regular wave", with(regular, "hs_m", 1), "/waves/hs_m", "a regular wave takes height_m"},
-      {"height_m with a spectrum", with(jonswap, "height_m", 2), "/waves/height_m", "a spectrum takes hs_m"},
-      {"regular wave without its period", without(regular, "period_s"), "/waves/period_s", "is required for a regular wave"},
-      {"JONSWAP without hs_m", without(jonswap, "hs_m"), "/waves/hs_m", "is required for a JONSWAP spectrum"},
-      {"gamma with pierson-moskowitz", with(with(jonswap, "spectrum", "pierson-moskowitz"), "gamma", 3.3), "/waves/gamma",
+      {"unknown key", with(jonswap, "/Hs", 2), "/waves/Hs", "unknown key"},
+      {"hs_m with a regular wave", with(regular, "/hs_m", 1), "/waves/hs_m", "a regular wave takes height_m"},
+      {"height_m with a spectrum", with(jonswap, "/height_m", 2), "/waves/height_m", "a spectrum takes hs_m"},
+      {"regular wave without its period", without(regular, "/period_s"), "/waves/period_s", "is required for a regular wave"},
+      {"JONSWAP without hs_m", without(jonswap, "/hs_m"), "/waves/hs_m", "is required for a JONSWAP spectrum"},
+      {"gamma with pierson-moskowitz", with(with(jonswap, "/spectrum", "pierson-moskowitz"), "/gamma", 3.3), "/waves/gamma",
        "not for \"pierson-moskowitz\" (JONSWAP with gamma 1)"},
-      {"tp_s with a table", with(with(jonswap, "spectrum", table_spectrum), "tp_s", 7), "/waves/tp_s",
+      {"tp_s with a table", with(with(jonswap, "/spectrum", table_spectrum), "/tp_s", 7), "/waves/tp_s",
        "must not be given with a spectrum table", nullptr, {{"S.csv", good_table}}},
-      {"spreading_exponent long-crested", with(jonswap, "spreading_exponent", 24), "/waves/spreading_exponent",
+      {"spreading_exponent long-crested", with(jonswap, "/spreading_exponent", 24), "/waves/spreading_exponent",
        "has no effect with directions 1 (long-crested waves)"},
-      {"frequencies with a regular wave", with(regular, "frequencies", 40), "/waves/frequencies",
+      {"frequencies with a regular wave", with(regular, "/frequencies", 40), "/waves/frequencies",
        "must not be given with a regular wave"},
-      {"directions with a regular wave", with(regular, "directions", 10), "/waves/directions",
+      {"directions with a regular wave", with(regular, "/directions", 10), "/waves/directions",
        "must be 1 for a regular wave (long-crested; got 10)"},
-      {"discretisation unknown", with(jonswap, "discretisation", "cosine"), "/waves/discretisation",
+      {"discretisation unknown", with(jonswap, "/discretisation", "cosine"), "/waves/discretisation",
        R"(must be "uniform" or "equal-energy" (got "cosine"))"},
-      {"sampling unknown", with(jonswap, "sampling", "disc"), "/waves/sampling", R"(must be "distributed" or "hub" (got "disc"))"},
-      {"frequency range not a pair", with(jonswap, "frequency_range_rad_s", 2), "/waves/frequency_range_rad_s", "must be [lo, hi]"},
-      {"frequency_jitter a string", with(jonswap, "frequency_jitter", "no"), "/waves/frequency_jitter", "must be true or false"},
-      {"hs_m beyond its range", with(jonswap, "hs_m", 45), "/waves/hs_m", "(got 45)"},
-      {"reversed frequency range", with(jonswap, "frequency_range_rad_s", {2, 0.5}), "/waves/frequency_range_rad_s", "(got [2, 0.5])"},
+      {"sampling unknown", with(jonswap, "/sampling", "disc"), "/waves/sampling", R"(must be "distributed" or "hub" (got "disc"))"},
+      {"frequency range not a pair", with(jonswap, "/frequency_range_rad_s", 2), "/waves/frequency_range_rad_s", "must be [lo, hi]"},
+      {"frequency_jitter a string", with(jonswap, "/frequency_jitter", "no"), "/waves/frequency_jitter", "must be true or false"},
+      {"hs_m beyond its range", with(jonswap, "/hs_m", 45), "/waves/hs_m", "(got 45)"},
+      {"reversed frequency range", with(jonswap, "/frequency_range_rad_s", {2, 0.5}), "/waves/frequency_range_rad_s", "(got [2, 0.5])"},
       {"waves blocked by the current",
        {{"spectrum", "regular"}, {"height_m", 0.2}, {"period_s", 3}, {"direction_deg", 180}, {"doppler", true}}, "/waves/doppler",
        "blocks the waves"},
@@ -125,7 +112,7 @@ std::vector<BadWaves> bad_blocks() {
           b["rotor"].erase("hub_depth_m");
           return b.dump(2);
         }()}}},
-      {"missing spectrum table", with(jonswap, "spectrum", {{"table", "no_such_S.csv"}}), "/waves/spectrum/table",
+      {"missing spectrum table", with(jonswap, "/spectrum", {{"table", "no_such_S.csv"}}), "/waves/spectrum/table",
        "no such spectrum table"},
       {"spectrum table header", {{"spectrum", table_spectrum}}, "line 1", "the header must be omega_rad_s,density_m2s", nullptr,
        {{"S.csv", "omega,S\n0.5,0\n1,1\n"}}, "S.csv"},
@@ -184,33 +171,24 @@ void check_bad_blocks(const std::vector<BadWaves>& blocks) {
   }
 }
 
-std::vector<BadWaves> slice(std::size_t k, std::size_t of) {
-  const auto all = bad_blocks();
-  const std::size_t n = (all.size() + of - 1) / of, begin = std::min(all.size(), k * n), end = std::min(all.size(), begin + n);
-  return {all.begin() + static_cast<std::ptrdiff_t>(begin), all.begin() + static_cast<std::ptrdiff_t>(end)};
-}
-
 }  // namespace
 
 TEST_CASE("waves cli: at least 12 classes of bad waves block - with distinct names", "[cli][waves][errors]") {
   const auto blocks = bad_blocks();
   CHECK(blocks.size() >= 12);
-  std::vector<std::string> names;
-  for (const auto& b : blocks) names.push_back(b.name);
-  std::sort(names.begin(), names.end());
-  CHECK(std::adjacent_find(names.begin(), names.end()) == names.end());
+  CHECK(distinct_names(blocks));
 }
 
 TEST_CASE("waves cli: bad waves blocks 1 of 3 (spectrum, keys that do not belong) exit 2 before any step - no output written", "[cli][waves][errors]") {
-  check_bad_blocks(slice(0, 3));
+  check_bad_blocks(slice(bad_blocks(), 0, 3));
 }
 
 TEST_CASE("waves cli: bad waves blocks 2 of 3 (names, types, values) exit 2 before any step - no output written", "[cli][waves][errors]") {
-  check_bad_blocks(slice(1, 3));
+  check_bad_blocks(slice(bad_blocks(), 1, 3));
 }
 
 TEST_CASE("waves cli: bad waves blocks 3 of 3 (hub depth, spectrum tables) exit 2 before any step - no output written", "[cli][waves][errors]") {
-  check_bad_blocks(slice(2, 3));
+  check_bad_blocks(slice(bad_blocks(), 2, 3));
 }
 
 TEST_CASE("waves cli: every problem of a waves block is printed at once", "[cli][waves][errors]") {
@@ -344,8 +322,10 @@ TEST_CASE("waves cli: stderr shows the realised Hs and Tp of each point's record
     const auto r = run_cli("waves regular.json --duration 120 --step 0.25 -o /dev/null", dir);
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
-    CHECK(number_after(r.err, "realised Hs ") == Approx(std::sqrt(2.0)).epsilon(0.02));
-    CHECK(number_after(r.err, ", Tp ") == Approx(6.0).epsilon(0.03));
+    // Whole periods: Hs = 4·σ(η) = √2 H exactly and the periodogram's peak at T, to the 3 digits printed
+    // and the peak's bin (1.42 m and 6.04 s seen).
+    CHECK(number_after(r.err, "realised Hs ") == Approx(std::sqrt(2.0)).epsilon(0.01));
+    CHECK(number_after(r.err, ", Tp ") == Approx(6.0).epsilon(0.01));
   }
   {  // half an hour of JONSWAP Hs 2 m, Tp 7 s (40 components) at two points
     const auto r = run_cli("waves jonswap.json --duration 1800 --step 0.5 --point 0,0,-20 --point 40,-10,-5 -o /dev/null", dir);
@@ -353,8 +333,14 @@ TEST_CASE("waves cli: stderr shows the realised Hs and Tp of each point's record
     REQUIRE(r.exit_code == 0);
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
     CHECK_THAT(r.err, Contains("point 2 (40, -10, -5): realised Hs ") && Contains("(sea state: Hs 2 m, Tp 7 s; 40 components)"));
-    CHECK(number_after(r.err, "realised Hs ") == Approx(2.0).epsilon(0.1));
-    CHECK(number_after(r.err, ", Tp ") == Approx(7.0).epsilon(0.2));
+    // One 30-minute record of 40 components: its Hs and Tp scatter about the sea state's by a few percent
+    // (2.01 m and 6.73 s seen at both points; a 3 h record is within 0.7 %, tests/unit/test_waves.cpp).
+    for (const char* point : {"point 1 (", "point 2 ("}) {
+      const std::string line = r.err.substr(r.err.find(point));
+      INFO(point);
+      CHECK(number_after(line, "realised Hs ") == Approx(2.0).epsilon(0.03));
+      CHECK(number_after(line, ", Tp ") == Approx(7.0).epsilon(0.06));
+    }
   }
 }
 

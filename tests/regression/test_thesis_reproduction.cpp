@@ -5,7 +5,6 @@
 // test_studies.cpp and test_transients.cpp: values to 1e-3 relative, settling times to ±0.05 s. When a model
 // change moves one, rerun the study's run.sh, revisit its README, then update the values below.
 #include <catch2/catch.hpp>
-#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -21,26 +20,22 @@
 #include "hydrobem/io/simulation_case.hpp"
 #include "hydrobem/unsteady/run.hpp"
 #include "../support/rotors.hpp"
+#include "../support/study_runs.hpp"
 
 #ifndef HYDROBEM_SOURCE_DIR  // set by tests/CMakeLists.txt; this only lets the file compile on its own
 #define HYDROBEM_SOURCE_DIR "."
 #endif
 
 using namespace hydrobem;
+using test::check_settling;
+using test::OneThread;
 
 namespace {
 
 constexpr double rel = 1e-3;             // pinned values
-constexpr double settle_margin = 0.05;   // s, pinned settling times (five steps of 0.01 s)
 constexpr double rpm = 2.0 * pi / 60.0;  // rad/s per rpm
 constexpr double U = 1.6;                // m/s, every comparison of the thesis' chapter 4
 const std::string study_dir = std::string(HYDROBEM_SOURCE_DIR) + "/studies/thesis-reproduction";
-
-struct OneThread {  // results are the same for any thread count; ctest runs two tests at once
-  int previous = omp_get_max_threads();
-  OneThread() { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(previous); }
-};
 
 const test::ShippedRotor& snmrec() {
   static const test::ShippedRotor s = test::shipped_rotor("snmrec-3m");
@@ -102,16 +97,11 @@ double channel(const SimulationSummary& s, Channel c, bool std_dev = false) {
   return std_dev ? st.std : st.mean;
 }
 
-void check_settling(const Response& r, double t5, double t1) {
-  CHECK(r.settle_5 == Approx(t5).margin(settle_margin));
-  CHECK(r.settle_1 == Approx(t1).margin(settle_margin));
-}
-
 }  // namespace
 
 TEST_CASE("thesis-reproduction - the fitted rotor reproduces Table 5 within 0.01 in Cp and 0.05 in Ct at TSR 1 to 8.5",
           "[regression][studies][thesis-reproduction]") {
-  double worst_cp = 0.0, worst_ct = 0.0;
+  double worst_cp = 0.0, worst_ct = 0.0, worst_cq = 0.0;
   int rows = 0;
   for (const auto& t : table5()) {
     if (t.tsr < 1.0 || t.tsr > 8.5) continue;
@@ -121,14 +111,17 @@ TEST_CASE("thesis-reproduction - the fitted rotor reproduces Table 5 within 0.01
     REQUIRE(p.converged());
     CHECK(std::abs(p.cp - t.cp) <= 0.01);  // issue 10, acceptance 1
     CHECK(std::abs(p.ct - t.ct) <= 0.05);
-    CHECK(p.cq == Approx(p.cp / t.tsr).epsilon(1e-12));  // the normalisation of data/table5.csv's cq
+    // data/table5.csv's cq is Cp/TSR (its provenance): the thesis' 4-decimal rounding, scaled by 1.54/1.5.
+    CHECK(std::abs(t.cq * t.tsr - t.cp) <= 3.5e-4);
     if (std::abs(p.cp - t.cp) > std::abs(worst_cp)) worst_cp = p.cp - t.cp;
     if (std::abs(p.ct - t.ct) > std::abs(worst_ct)) worst_ct = p.ct - t.ct;
+    if (std::abs(p.cq - t.cq) > std::abs(worst_cq)) worst_cq = p.cq - t.cq;
   }
   CHECK(rows == 32);  // 1 … 8.5 in steps of 0.25, and 4.10
-  // The README's worst differences: Cp +0.0087 at TSR 1.5, Ct −0.0178 at TSR 2.
+  // The README's worst differences: Cp +0.0087 at TSR 1.5, Ct −0.0178 at TSR 2, Cq +0.0058 at TSR 1.5.
   CHECK(worst_cp == Approx(0.0086715).margin(1e-5));
   CHECK(worst_ct == Approx(-0.0178345).margin(1e-5));
+  CHECK(worst_cq == Approx(0.0058173).margin(1e-5));
 }
 
 TEST_CASE("thesis-reproduction - the fitted blade is plausible: chord falls outboard of its peak, twist falls, rotor solidity 0.165",
@@ -181,7 +174,7 @@ TEST_CASE("thesis-reproduction - off-axis flow at 41.76 rpm - 30 deg costs 34.5 
   CHECK(pp.yaw_moment == Approx(571.801).epsilon(rel));
   CHECK(gl.yaw_moment == Approx(388.386).epsilon(rel));
   // The restoring moment comes from the skewed-wake term alone, so it scales with K (15π/32 against 1).
-  CHECK(pp.yaw_moment / gl.yaw_moment == Approx(skew_factor(SkewModel::pitt_peters)).epsilon(0.01));
+  CHECK(pp.yaw_moment / gl.yaw_moment == Approx(15.0 * pi / 32.0).epsilon(0.01));
 }
 
 TEST_CASE("thesis-reproduction - off-axis flow with simulate - the thesis' total-speed momentum loses 23.6 percent at 30 deg",
@@ -201,10 +194,9 @@ TEST_CASE("thesis-reproduction - off-axis flow with simulate - the thesis' total
   CHECK(p0 == Approx(6565.65).epsilon(rel));
   CHECK(1.0 - channel(total, Channel::power) / p0 == Approx(0.236366).epsilon(rel));
   CHECK(channel(total, Channel::yaw_moment) == Approx(336.960).epsilon(rel));
-  // With the normal-flow balance simulate keeps the steady off-axis result (within 0.6 % at 30°).
+  // With the normal-flow balance simulate keeps the steady off-axis result (0.56 % above it at 30°).
   const auto steady = yawed(30.0, SkewModel::pitt_peters);
   CHECK(channel(normal, Channel::power) / steady.power - 1.0 == Approx(0.005610).margin(1e-4));
-  CHECK(std::abs(channel(normal, Channel::power) / steady.power - 1.0) < 0.01);
 }
 
 TEST_CASE("thesis-reproduction - transients - start-up 4.85 s, rpm step 0.62 s, current step 2.69 s to within 1 percent",
@@ -248,9 +240,9 @@ TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling 
   CHECK(channel(disc, Channel::power, true) == Approx(908.932).epsilon(rel));
   CHECK(channel(hub, Channel::thrust, true) == Approx(590.238).epsilon(rel));
   CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0640996).epsilon(rel));
-  // kD = 0.25 at Tp 7 s: the disc sees nearly one wave velocity, so sampling changes power by 0.2 % (the
-  // thesis' tools differ by 2.9 times), but hub sampling loses the tilt moment of the velocity's depth decay.
-  CHECK(std::abs(channel(hub, Channel::power, true) / channel(disc, Channel::power, true) - 1.0) < 0.005);
+  // kD = 0.25 at Tp 7 s: the disc sees nearly one wave velocity, so sampling changes power by 0.17 % (the
+  // pins above; the thesis' tools differ by 2.9 times), but hub sampling loses the tilt moment of the
+  // velocity's depth decay.
   CHECK(channel(hub, Channel::tilt_moment, true) == Approx(1.88401).epsilon(rel));
   CHECK(channel(disc, Channel::tilt_moment, true) == Approx(23.2812).epsilon(rel));
   CHECK(channel(across, Channel::power, true) == Approx(229.419).epsilon(rel));

@@ -8,7 +8,6 @@
 // 0.2 % the unsteady model keeps in its steady limit. When a model change moves a claim, rerun the study's
 // run.sh and revisit its README, then update the values below.
 #include <catch2/catch.hpp>
-#include <omp.h>
 
 #include <algorithm>
 #include <array>
@@ -21,27 +20,22 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/io/simulation_case.hpp"
 #include "hydrobem/unsteady/run.hpp"
+#include "../support/study_runs.hpp"
 
 #ifndef HYDROBEM_SOURCE_DIR  // set by tests/CMakeLists.txt; this only lets the file compile on its own
 #define HYDROBEM_SOURCE_DIR "."
 #endif
 
 using namespace hydrobem;
+using test::check_settling;
+using test::OneThread;
+using test::settle_margin;
 
 namespace {
 
 constexpr double rel = 1e-3;           // values
-constexpr double settle_margin = 0.05; // s, settling times
 constexpr double steady_limit = 2e-3;  // end value against the steady solution
 constexpr double rpm = 2.0 * pi / 60.0;
-
-// One thread per test: the results are the same for any thread count (issue 7), and ctest runs two tests at
-// once on two cores, where OpenMP's spinning threads would slow each run several times over.
-struct OneThread {
-  int previous = omp_get_max_threads();
-  OneThread() { omp_set_num_threads(1); }
-  ~OneThread() { omp_set_num_threads(previous); }
-};
 
 SimulationCase study_case(const std::string& name) {
   return io::read_simulation_case(std::string(HYDROBEM_SOURCE_DIR) + "/studies/transients-rm1/cases/" + name + ".json");
@@ -54,11 +48,6 @@ const EventSummary& response(const SimulationSummary& s) {
   return s.has_start_up ? s.start_up : s.events.front();
 }
 
-// The settling times of a response, pinned.
-void check_settling(const Response& r, double t5, double t1) {
-  CHECK(r.settle_5 == Approx(t5).margin(settle_margin));
-  CHECK(r.settle_1 == Approx(t1).margin(settle_margin));
-}
 
 double rel_diff(double a, double b) { return std::fabs(a / b - 1.0); }
 

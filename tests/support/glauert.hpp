@@ -5,6 +5,8 @@
 // Cp = (8/λ²) ∫ a'(1 − a) x³ dx from the hub's x to λ.
 #include <cmath>
 
+#include "numerics.hpp"
+
 namespace hydrobem::test {
 
 inline double glauert_a(double x) {
@@ -19,16 +21,12 @@ inline double glauert_a(double x) {
 
 // Ideal Cp at tip-speed ratio λ with a hub at hub_fraction of the radius (Simpson's rule, 4000 panels).
 inline double glauert_cp(double tsr, double hub_fraction = 0.0) {
-  const int n = 4000;
-  const double x0 = hub_fraction * tsr, h = (tsr - x0) / n;
   const auto g = [](double x) {
     if (x <= 0.0) return 0.0;
     const double a = glauert_a(x), ap = (1 - 3 * a) / (4 * a - 1);
     return ap * (1 - a) * x * x * x;
   };
-  double s = g(x0) + g(tsr);
-  for (int k = 1; k < n; ++k) s += (k % 2 ? 4.0 : 2.0) * g(x0 + k * h);
-  return 8.0 / (tsr * tsr) * s * h / 3.0;
+  return 8.0 / (tsr * tsr) * simpson(g, hub_fraction * tsr, tsr, 4000);
 }
 
 }  // namespace hydrobem::test

@@ -14,17 +14,9 @@ using namespace hydrobem;
 using Catch::Contains;
 using test::glauert_a;
 using test::glauert_cp;
+using test::simpson;
 
 namespace {
-
-// Simpson's rule with n (even) intervals.
-template <class F>
-double simpson(F&& f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double s = f(a) + f(b);
-  for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
-  return s * h / 3.0;
-}
 
 // Glauert's ideal rotor (tests/support/glauert.hpp, over x) in Manwell's form over a:
 // Cp = (24/λ²) ∫ [(1 − a)(1 − 2a)(1 − 4a)/(1 − 3a)]² da from 1/4 to a(λ).
@@ -115,7 +107,7 @@ TEST_CASE("design: stations are cosine-spaced from hub to tip, airfoils blended 
       CHECK(st.chord == Approx(8 * pi * st.r * (1 - std::cos(phi)) / (3 * cl)).epsilon(1e-12));
     }
   }
-  CHECK(blended >= 3);
+  CHECK(blended == 3);  // r/R 0.285, 0.411 and 0.55 lie strictly between 0.2 and 0.6
   CHECK(b.airfoils.size() == 2u + blended);
   CHECK(b.elements.source == Elements::Source::stations);
   CHECK(validate(b).empty());

@@ -10,6 +10,7 @@
 
 #include "hydrobem/inflow/waves.hpp"
 #include "../support/input_files.hpp"
+#include "../support/numerics.hpp"
 
 using namespace hydrobem;
 using Catch::Contains;
@@ -37,14 +38,7 @@ double pm(double w, double hs, double tp) {
 }
 double pm_cumulative(double w, double hs, double tp) { return hs * hs / 16.0 * std::exp(-1.25 * std::pow(two_pi / tp / w, 4)); }
 
-// Composite Simpson of f on [a, b] with n (even) intervals.
-template <class F>
-double simpson(F&& f, double a, double b, int n) {
-  const double h = (b - a) / n;
-  double sum = f(a) + f(b);
-  for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
-  return sum * h / 3.0;
-}
+using hydrobem::test::simpson;
 
 // ω² = g k tanh(kh) by bisection: slow, but independent of the Newton solve under test.
 double k_bisection(double w, double h) {
@@ -76,13 +70,13 @@ TEST_CASE("JONSWAP with gamma 1 is Pierson-Moskowitz's closed form", "[waves]") 
 TEST_CASE("JONSWAP holds Hs^2/16 over (0, inf) for every gamma", "[waves]") {
   // In s = ω_p/ω the integrand S(ω_p/s) ω_p/s² vanishes like s³ at s = 0 (ω → ∞) and like e^{−1.25 s⁴} above
   // s = 4 (below e^{−300}), so [0, 4] holds all of m0. Simpson split at the peak (s = 1, where σ changes)
-  // with h = 1e-4 errs below 1e-12 of m0 here; 1e-9 leaves room.
+  // with h = 1e-4 errs below 1e-12 of m0 here.
   for (double gamma : {1.0, 2.0, 3.3, 7.0, 20.0}) {
     const double hs = 2.0, tp = 7.0, wp = two_pi / tp;
     const auto f = [&](double s) { return s == 0.0 ? 0.0 : jonswap_density(wp / s, hs, tp, gamma) * wp / (s * s); };
     const double m0 = simpson(f, 0.0, 1.0, 10000) + simpson(f, 1.0, 4.0, 30000);
     INFO("gamma " << gamma);
-    CHECK(rel(m0, hs * hs / 16.0) < 1e-9);
+    CHECK(rel(m0, hs * hs / 16.0) < 1e-11);
   }
   // The peak enhancement raises the peak by γ against PM at the same m0 scaled by its normalisation: the
   // ratio of JONSWAP to PM at ω_p is γ·(1/5)/I(γ) < γ.
@@ -148,7 +142,9 @@ TEST_CASE("spreading: cos^n weights summing to 1, symmetric about the mean direc
   }
   CHECK(sum == Approx(1.0).epsilon(1e-14));
   s.spreading_exponent = 0.0;  // uniform
-  for (double w : spreading(s).weight) CHECK(w == Approx(0.1).epsilon(1e-14));
+  const Spreading uniform = spreading(s);
+  REQUIRE(uniform.weight.size() == 10);
+  for (double w : uniform.weight) CHECK(w == Approx(0.1).epsilon(1e-14));
   s.directions = 1;
   const Spreading one = spreading(s);
   CHECK(one.direction == std::vector<double>{0.3});
@@ -402,6 +398,7 @@ TEST_CASE("equal-energy bins hold equal shares of m0, each frequency at its bin'
   t.directions = 2;
   const WaveField ft = make_wave_field(t, 50.0, 0.0, g, rho);
   const double table_m0 = 0.25 * 0.6 + 0.25 * 0.9 + 0.75 * 0.3;  // trapezoids
+  REQUIRE(ft.components.size() == 16);  // 8 frequencies × 2 directions
   for (const auto& c : ft.components) CHECK(c.amplitude * c.amplitude / 2.0 == Approx(table_m0 / 16.0).epsilon(1e-9));
 }
 

@@ -11,6 +11,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/unsteady/run.hpp"
 #include "hydrobem/unsteady/simulation.hpp"
+#include "../support/numerics.hpp"
 #include "unsteady_cases.hpp"
 
 using namespace hydrobem;
@@ -59,7 +60,7 @@ TEST_CASE("the wave grid and its coarse times reproduce the direct sum's statist
     CHECK(p.waves.all.components.size() == 400u);
     CHECK(p.waves.grid_interval > 10 * c.time.step);  // the point of the scheme: far fewer direct sums
 
-    // Mesh nodes over the whole disc (every 3rd radius, every 4th azimuth) and points between them.
+    // Mesh nodes over the whole disc (every 5th radius, every 6th azimuth) and points between them.
     const double hub_depth = *c.env.site.hub_depth;
     struct Probe {
       std::size_t node;  // or SIZE_MAX: a free point
@@ -139,18 +140,18 @@ TEST_CASE("the hub channels follow a regular wave at the hub", "[unsteady][waves
   std::vector<Outputs> rows;
   simulate(c, {[&](const Outputs& o) { rows.push_back(o); }, {}});
   const double omega = 2 * pi / 9.0, h = 50.0, g = c.env.fluid.gravity;
-  double k = omega * omega / g;  // ω² = g k tanh(kh), by Newton's method here
-  for (int it = 0; it < 50; ++it) k -= (g * k * std::tanh(k * h) - omega * omega) / (g * std::tanh(k * h) + g * k * h / std::pow(std::cosh(k * h), 2));
+  const double k = test::wavenumber_newton(omega, h, g);  // ω² = g k tanh(kh)
   const double z = -20.0;
   const double u_amp = 0.75 * omega * std::cosh(k * (z + h)) / std::sinh(k * h), w_amp = 0.75 * omega * std::sinh(k * (z + h)) / std::sinh(k * h);
   // The hub's coarse levels are interpolated to an RMS error of 1e-5 of the amplitude (wave_sampling.hpp);
   // the worst seen here is 1.0e-5.
+  REQUIRE(rows.size() == static_cast<std::size_t>(std::lround(c.time.duration / c.time.step)) / c.time.output_every + 1);
   for (const Outputs& o : rows) {
     const double t = o[Channel::time];
     INFO("t " << t);
-    CHECK(o[Channel::surface_elevation_hub] == Approx(0.75 * std::cos(omega * t)).margin(3e-5 * 0.75));
-    CHECK(o[Channel::wave_u_hub] == Approx(u_amp * std::cos(omega * t)).margin(3e-5 * u_amp));
-    CHECK(o[Channel::wave_w_hub] == Approx(-w_amp * std::sin(omega * t)).margin(3e-5 * u_amp));  // w = ∂η/∂t at z = 0
+    CHECK(o[Channel::surface_elevation_hub] == Approx(0.75 * std::cos(omega * t)).margin(1.5e-5 * 0.75));
+    CHECK(o[Channel::wave_u_hub] == Approx(u_amp * std::cos(omega * t)).margin(1.5e-5 * u_amp));
+    CHECK(o[Channel::wave_w_hub] == Approx(-w_amp * std::sin(omega * t)).margin(1.5e-5 * w_amp));  // w = ∂η/∂t at z = 0
   }
 }
 
@@ -228,7 +229,7 @@ TEST_CASE("with body motion the grid moves with the rotor and still matches the 
   }
   INFO("worst velocity difference " << worst << " m/s against a largest velocity of " << scale << " m/s");
   CHECK(scale > 0.1);
-  CHECK(worst < 3e-3 * scale);  // the grid's RMS budget is 1e-3 of the standard deviation; 9.6e-4 of the peak seen
+  CHECK(worst < 1.5e-3 * scale);  // the grid's RMS budget is 1e-3 of the standard deviation; 9.6e-4 of the peak seen
 }
 
 TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its row recurrences are exact)", "[unsteady][waves]") {
@@ -273,8 +274,7 @@ TEST_CASE("under a crest the cavitation margin is the current-only margin at the
   // element sees u = +u_amp (w = 0) and the dynamic pressure ρ g A f_p, the same as a current faster by
   // u_amp with the hub deeper by A f_p (model.md §5, §8). Both runs at the same rotor speed and azimuth.
   const double H = 1.0, T = 9.0, h = 50.0, z = -20.0, g = 9.81, omega = 2 * pi / T;
-  double k = omega * omega / g;  // ω² = g k tanh(kh), Newton's method here
-  for (int it = 0; it < 50; ++it) k -= (g * k * std::tanh(k * h) - omega * omega) / (g * std::tanh(k * h) + g * k * h / std::pow(std::cosh(k * h), 2));
+  const double k = test::wavenumber_newton(omega, h, g);  // ω² = g k tanh(kh)
   const double u_amp = 0.5 * H * omega * std::cosh(k * (z + h)) / std::sinh(k * h);
   const double head = 0.5 * H * std::cosh(k * (z + h)) / std::cosh(k * h);
   const auto margin_at = [](const SimulationCase& c, double t) {
