@@ -158,6 +158,8 @@ void require_range(double v, const std::string& option, double lo, double hi) {
 
 }  // namespace hydrobem::cli
 
+#include <algorithm>
+#include <cstdio>
 #include <unistd.h>
 
 namespace hydrobem::cli {
@@ -171,8 +173,18 @@ void Progress::update(std::size_t done) {
   shown_ = true;
   const double frac = total_ ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : 0.0;
-  std::fprintf(stderr, "%s%s: %5.1f %% (%zu/%zu points, %.1f s, about %.0f s left)%s", tty_ ? "\r" : "",
-               label_.c_str(), 100.0 * frac, done, total_, elapsed, eta, tty_ ? "" : "\n");
+  char line[256];
+  const int n = std::snprintf(line, sizeof line, "%s: %5.1f %% (%zu/%zu points, %.1f s, about %.0f s left)",
+                              label_.c_str(), 100.0 * frac, done, total_, elapsed, eta);
+  const int width = std::clamp(n, 0, static_cast<int>(sizeof line) - 1);
+  if (tty_) {
+    // Redrawn in place: spaces over whatever a longer earlier line left (the ETA loses digits), which
+    // any terminal shows the same, unlike an erase-line escape.
+    std::fprintf(stderr, "\r%s%*s", line, std::max(0, drawn_ - width), "");
+    drawn_ = std::max(drawn_, width);
+  } else {
+    std::fprintf(stderr, "%s\n", line);
+  }
   std::fflush(stderr);
 }
 

@@ -88,6 +88,7 @@ class Progress {
   std::string label_;
   std::size_t total_;
   bool forced_, shown_ = false, tty_;
+  int drawn_ = 0;  // the widest line drawn so far on the terminal
   double start_;
 };
 

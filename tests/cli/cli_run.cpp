@@ -5,12 +5,17 @@
 #include "../support/input_files.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <poll.h>
 #include <sstream>
 #include <sys/wait.h>
+#include <termios.h>
+#include <thread>
 #include <unistd.h>
 
 namespace hydrobem::test {
@@ -38,6 +43,55 @@ CliResult run_cli(const std::string& args, const std::string& cwd) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(out);
   r.err = slurp(err);
+  fs::remove_all(d);
+  return r;
+}
+
+CliResult run_cli_on_terminal(const std::string& args) {
+  static int counter = 0;
+  const int master = ::posix_openpt(O_RDWR | O_NOCTTY);
+  REQUIRE(master >= 0);
+  REQUIRE(::grantpt(master) == 0);
+  REQUIRE(::unlockpt(master) == 0);
+  const std::string terminal = ::ptsname(master);
+  // Held open here too, so the master sees no hang-up before the shell opens the terminal or after it exits.
+  const int slave = ::open(terminal.c_str(), O_RDWR | O_NOCTTY);
+  REQUIRE(slave >= 0);
+  termios mode{};
+  REQUIRE(::tcgetattr(slave, &mode) == 0);
+  ::cfmakeraw(&mode);
+  REQUIRE(::tcsetattr(slave, TCSANOW, &mode) == 0);
+
+  const fs::path d = temp_dir("cli-terminal-" + std::to_string(++counter));
+  const fs::path out = d / "stdout";
+  const std::string cmd = std::string("'") + HYDROBEM_CLI + "' " + args + " >'" + out.string() + "' 2>'" + terminal + "' </dev/null";
+  std::atomic<int> status{-1};
+  std::atomic<bool> done{false};
+  std::thread child([&] {
+    status = std::system(cmd.c_str());
+    done = true;
+  });
+  // Read while the program runs (a terminal buffers a few kB); once it has exited, one more empty poll
+  // means everything it wrote has been read.
+  CliResult r;
+  char buffer[4096];
+  for (bool exited = false;;) {
+    pollfd p{master, POLLIN, 0};
+    if (::poll(&p, 1, 20) > 0 && (p.revents & POLLIN)) {
+      const ssize_t n = ::read(master, buffer, sizeof buffer);
+      if (n > 0) {
+        r.err.append(buffer, static_cast<std::size_t>(n));
+        continue;
+      }
+    }
+    if (exited) break;
+    exited = done;
+  }
+  child.join();
+  ::close(slave);
+  ::close(master);
+  r.exit_code = WIFEXITED(status.load()) ? WEXITSTATUS(status.load()) : -1;
+  r.out = slurp(out);
   fs::remove_all(d);
   return r;
 }

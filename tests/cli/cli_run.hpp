@@ -15,6 +15,10 @@ struct CliResult {
 // args are passed through the shell; quote them as needed. Runs in `cwd` if given.
 CliResult run_cli(const std::string& args, const std::string& cwd = "");
 
+// As run_cli, with stderr on a pseudo-terminal in raw mode (so isatty(2) holds and `err` is the bytes the
+// program wrote, without the terminal's \n -> \r\n).
+CliResult run_cli_on_terminal(const std::string& args);
+
 // A fresh empty directory under the build tree's temp area, removed by the OS eventually.
 std::string temp_dir(const std::string& name);
 

@@ -348,3 +348,77 @@ TEST_CASE("optimize: a max-energy study on RM1 with a 30-speed power curve impro
   CHECK(static_cast<long>(h.rows.size()) == s["nlopt"]["evaluations"].get<long>());
   WARN("max-energy study: " << s["nlopt"]["evaluations"] << " evaluations, " << s["wall_time_s"] << " s wall on 2 threads");
 }
+
+// ---------------------------------------------------------------------------------------------
+// The progress line on a terminal (issue 17): redrawn in place with '\r', so a shorter line must not leave the
+// tail of a longer one.
+
+namespace {
+
+// Replays a terminal's bytes as the terminal shows them ('\r' to column 0, '\n' to a new line, characters
+// overwriting) and checks after each redraw that what is visible is that redraw's text and nothing else.
+// Returns how many redraws were shorter than an earlier one on their line.
+std::size_t check_redraws(const std::string& terminal, std::size_t& redraws) {
+  const auto trimmed = [](std::string s) {
+    while (!s.empty() && s.back() == ' ') s.pop_back();
+    return s;
+  };
+  std::string shown, drawn;
+  std::size_t column = 0, widest = 0, shorter = 0;
+  const auto end_redraw = [&] {
+    if (drawn.empty()) return;
+    const std::string text = trimmed(drawn);
+    INFO("redraw \"" << text << "\" after a line of " << widest << " characters");
+    CHECK(trimmed(shown) == text);
+    ++redraws;
+    shorter += text.size() < widest ? 1 : 0;
+    widest = std::max(widest, text.size());
+    drawn.clear();
+  };
+  for (const char c : terminal) {
+    if (c == '\r' || c == '\n') {
+      end_redraw();
+      column = 0;
+      if (c == '\n') shown.clear(), widest = 0;
+      continue;
+    }
+    if (column < shown.size()) shown[column] = c;
+    else shown.push_back(c);
+    ++column;
+    drawn.push_back(c);
+  }
+  end_redraw();
+  return shorter;
+}
+
+}  // namespace
+
+TEST_CASE("optimize --progress on a terminal: every redraw leaves only its own text, also when the line shortens",
+          "[cli][optimize][progress]") {
+  // The line shortens when its time left loses a digit. That estimate scales with max_evaluations (the study
+  // converges in ~150 evaluations whatever the cap) and falls by a factor of ~3.5 over a run (the first
+  // evaluation carries the set-up), so caps doubling over 1000-16000 cover a decade of estimates: one of these
+  // runs crosses 10 or 100 s on any machine.
+  std::size_t shorter = 0;
+  for (const int cap : {1000, 2000, 4000, 8000, 16000}) {
+    json study = rm1_study();
+    study.erase("check_transients");
+    study["algorithm"]["max_evaluations"] = cap;
+    const std::string dir = temp_dir("optimize-progress-" + std::to_string(cap));
+    write_text(fs::path(dir) / "study.json", study.dump(2));
+    const auto r = hydrobem::test::run_cli_on_terminal("optimize " + q(dir + "/study.json") + " -o " + q(dir + "/best.json") +
+                                                       " --threads 1 --progress");
+    INFO("max_evaluations " << cap);
+    {
+      INFO(r.err);
+      REQUIRE(r.exit_code == 0);
+    }
+    REQUIRE(r.err.size() > 1);
+    CHECK(r.err.front() == '\r');
+    CHECK(r.err.back() == '\n');  // the finished line is left standing
+    std::size_t redraws = 0;
+    shorter += check_redraws(r.err, redraws);
+    CHECK(redraws >= 10);
+  }
+  CHECK(shorter > 0);
+}
