@@ -97,7 +97,7 @@ Command add_loads(CLI::App& root) {
   auto args = std::make_shared<LoadsArgs>();
   CLI::App* app = root.add_subcommand("loads", "Element states, loads and cavitation along the blade at one operating point");
   app->add_option("blade", args->blade, "Blade file (JSON)")->required();
-  app->add_option("--speed", args->speed, "Current speed at the hub (m/s)")->required();
+  app->add_option("--speed", args->speed, "Current speed at the hub (m/s), as curve's default")->default_str("2.0");
   app->add_option("--tsr", args->tsr, "Tip-speed ratio")->required();
   app->add_option("--pitch", args->pitch, "Blade pitch (deg, toward feather > 0)")->default_str("0");
   app->add_option("--yaw", args->yaw, "Yaw (deg)")->default_str("0");

@@ -172,6 +172,38 @@ TEST_CASE("curve and loads agree: integrating loads' forces gives curve's thrust
   CHECK(std::stod(parse_csv(c.out)[1][9]) == Approx(thrust).epsilon(1e-12));
 }
 
+TEST_CASE("loads without --speed solves curve's default speed of 2 m/s (issue 17)", "[cli][loads][curve][defaults]") {
+  const std::string blade = q(source_path("blades/rm1.json"));
+  const auto c = run_cli("curve " + blade + " --tsr 7");
+  const auto l = run_cli("loads " + blade + " --tsr 7");
+  INFO(l.err);
+  REQUIRE(c.exit_code == 0);
+  REQUIRE(l.exit_code == 0);
+  const Table curve = table(c.out), loads = table(l.out);
+  REQUIRE(curve.rows.size() == 1);
+  CHECK(curve.number(0, "speed_mps") == 2.0);
+  // Each loaded element's relative speed from its own induction at U = 2 m/s, Ω = TSR U / R (R = 10 m).
+  const double U = 2.0, omega = 7.0 * U / 10.0;
+  REQUIRE(loads.rows.size() == 32);
+  std::size_t loaded = 0;
+  for (std::size_t i = 0; i < loads.rows.size(); ++i) {
+    if (loads.number(i, "F") == 0.0) continue;
+    const double r = loads.number(i, "r_m"), wx = U * (1.0 - loads.number(i, "a")),
+                 wy = omega * r * (1.0 + loads.number(i, "ap"));
+    CHECK(loads.number(i, "inflow_speed_mps") == Approx(std::sqrt(wx * wx + wy * wy)).epsilon(1e-12));
+    ++loaded;
+  }
+  CHECK(loaded == 30);
+  // And the same point as curve's: its thrust from loads' forces (trapezoid, zero at hub and tip, 2 blades).
+  std::vector<double> r{1.0}, n{0.0};
+  for (std::size_t i = 0; i < loads.rows.size(); ++i) r.push_back(loads.number(i, "r_m")), n.push_back(loads.number(i, "normal_force_Npm"));
+  r.push_back(10.0), n.push_back(0.0);
+  double thrust = 0.0;
+  for (std::size_t i = 0; i + 1 < r.size(); ++i) thrust += 0.5 * (n[i] + n[i + 1]) * (r[i + 1] - r[i]);
+  CHECK(curve.number(0, "thrust_N") == Approx(2.0 * thrust).epsilon(1e-12));
+  CHECK_THAT(run_cli("loads --help").out, Catch::Contains("--speed FLOAT=2.0"));
+}
+
 TEST_CASE("curve with yaw 0 - tilt 0 and uniform current gives the axial numbers byte for byte", "[cli][curve][off_axis]") {
   const std::string base = "curve '" + source_path("blades/rm1.json") + "' --tsr 1:12:0.5 --pitch -2,0,3";
   const auto plain = run_cli(base);
