@@ -21,30 +21,56 @@ std::vector<double> parse_list(const std::string& text, const std::string& optio
   return std::move(list.values);
 }
 
+namespace {
+
+// The group the model switches are listed under in --help, which says where their defaults come from.
+const char* const model_group =
+    "Model switches (model.md §3; defaults: the blade file's \"model\" block where it has one, else as shown; a flag given overrides it)";
+
+bool is_model_switch(const std::string& name) {
+  for (const char* s : {"tip-loss", "hub-loss", "wake-rotation", "drag-in-induction", "high-induction", "reynolds", "skew"})
+    if (name == std::string("--") + s || name == std::string("--no-") + s) return true;
+  return false;
+}
+
+void add_switch(CLI::App& app, const std::string& name, SwitchFlag& s, const std::string& on, const std::string& off) {
+  CLI::Option* a = app.add_flag("--" + name, s.on, on);
+  CLI::Option* b = app.add_flag("--no-" + name, s.off, off);
+  a->excludes(b);
+  b->excludes(a);
+}
+
+}  // namespace
+
 void ModelFlags::add_to(CLI::App& app) {
-  app.add_flag("--no-tip-loss", no_tip_loss, "Switch off Prandtl's tip loss");
-  app.add_flag("--no-hub-loss", no_hub_loss, "Switch off Prandtl's hub loss");
+  add_switch(app, "tip-loss", tip_loss, "Prandtl's tip loss on (default, unless the blade file's model says otherwise)",
+             "Switch off Prandtl's tip loss");
+  add_switch(app, "hub-loss", hub_loss, "Prandtl's hub loss on (default)", "Switch off Prandtl's hub loss");
   app.add_option("--high-induction", high_induction, "High-induction correction (model.md §3)")
       ->check(CLI::IsMember({"buhl", "spera", "none"}))
       ->default_str("buhl");
-  app.add_flag("--no-wake-rotation", no_wake_rotation, "Tangential induction a' = 0");
-  app.add_flag("--no-drag-in-induction", no_drag_in_induction, "Leave drag out of the induction factors");
+  add_switch(app, "wake-rotation", wake_rotation, "Tangential induction on (default)", "Tangential induction a' = 0");
+  add_switch(app, "drag-in-induction", drag_in_induction, "Drag in the induction factors (default)",
+             "Leave drag out of the induction factors");
   app.add_option("--reynolds", reynolds,
                  "Speed of the polars' Reynolds number: undisturbed relative speed (CCBlade) or induced W (AeroDyn)")
       ->check(CLI::IsMember({"undisturbed", "induced"}))
       ->default_str("undisturbed");
+  for (CLI::Option* o : app.get_options())
+    if (o->get_group() == "Options" && is_model_switch(o->get_name())) o->group(model_group);
 }
 
-BemOptions ModelFlags::options() const {
-  BemOptions o;
-  o.tip_loss = !no_tip_loss;
-  o.hub_loss = !no_hub_loss;
-  o.wake_rotation = !no_wake_rotation;
-  o.drag_in_induction = !no_drag_in_induction;
-  o.reynolds = reynolds == "induced" ? ReynoldsBasis::induced : ReynoldsBasis::undisturbed;
-  o.high_induction = high_induction == "spera" ? HighInduction::spera
-                     : high_induction == "none" ? HighInduction::none
-                                                : HighInduction::buhl;
+BemOptions ModelFlags::options(const BemOptions& model) const {
+  BemOptions o = model;
+  o.tip_loss = tip_loss.value().value_or(o.tip_loss);
+  o.hub_loss = hub_loss.value().value_or(o.hub_loss);
+  o.wake_rotation = wake_rotation.value().value_or(o.wake_rotation);
+  o.drag_in_induction = drag_in_induction.value().value_or(o.drag_in_induction);
+  if (reynolds) o.reynolds = *reynolds == "induced" ? ReynoldsBasis::induced : ReynoldsBasis::undisturbed;
+  if (high_induction)
+    o.high_induction = *high_induction == "spera" ? HighInduction::spera
+                       : *high_induction == "none" ? HighInduction::none
+                                                   : HighInduction::buhl;
   return o;
 }
 
@@ -54,14 +80,17 @@ void InflowFlags::add_to(CLI::App& app) {
   app.add_option("--hub-depth", hub_depth, "Hub depth below the mean free surface (m); overrides the blade file");
   app.add_option("--water-depth", water_depth, "Water depth (m); overrides the blade file");
   app.add_option("--azimuths", azimuths, "Blade positions averaged in off-axis flow (model.md §6)")->default_str("16");
-  app.add_option("--skew", skew, "Skewed-wake correction: pitt-peters (K = 15pi/32), glauert (K = 1, the seed thesis' form), none")->check(CLI::IsMember({"pitt-peters", "glauert", "none"}))->default_str("pitt-peters");
+  app.add_option("--skew", skew, "Skewed-wake correction: pitt-peters (K = 15pi/32), glauert (K = 1, the seed thesis' form), none")
+      ->check(CLI::IsMember({"pitt-peters", "glauert", "none"}))
+      ->default_str("pitt-peters")
+      ->group(model_group);
   app.add_option("--cavitation-sf", cavitation_sf, "Cavitation safety factor SF >= 1 (model.md §5)")->default_str("1");
 }
 
 void InflowFlags::apply(BemOptions& o) const {
   if (azimuths < 1 || azimuths > 3600) bad("--azimuths", "must lie within [1, 3600] (got " + std::to_string(azimuths) + ")");
   o.azimuths = azimuths;
-  o.skew = skew == "none" ? SkewModel::none : skew == "glauert" ? SkewModel::glauert : SkewModel::pitt_peters;
+  if (skew) o.skew = *skew == "none" ? SkewModel::none : *skew == "glauert" ? SkewModel::glauert : SkewModel::pitt_peters;
   if (cavitation_sf) {
     require_range(*cavitation_sf, "--cavitation-sf", 1.0, 100.0);
     o.cavitation_safety_factor = *cavitation_sf;
@@ -111,9 +140,11 @@ std::optional<Elements> RotorFlags::parsed() const {
   return Elements(spec);
 }
 
-LoadedRotor RotorFlags::load(const std::string& path, const BemOptions& options, double speed) const {
+LoadedRotor RotorFlags::load(const std::string& path, const ModelFlags& model, const InflowFlags& inflow, double speed) const {
   const std::optional<Elements> flag = parsed();
   io::BladeFile file = io::read_blade_file(path);
+  BemOptions options = model.options(file.model);
+  inflow.apply(options);
   if (flag) {
     file.blade.elements = *flag;
     for (const auto& p : validate(file.blade))
@@ -129,7 +160,7 @@ LoadedRotor RotorFlags::load(const std::string& path, const BemOptions& options,
                    command_.c_str(), path.c_str(), e.stations, e.tsr, 100.0 * std::fabs(e.cp_change()),
                    100.0 * std::fabs(e.ct_change()), e.refined.count, e.refined.count);
   }
-  LoadedRotor out{std::move(file), {}};
+  LoadedRotor out{std::move(file), {}, options};
   out.rotor = make_rotor(out.file.blade);
   return out;
 }

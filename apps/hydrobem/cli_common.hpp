@@ -19,12 +19,20 @@ namespace hydrobem::cli {
 // "start:stop:step" (inclusive), "a,b,c" or one value. InputError names the option and the rule.
 std::vector<double> parse_list(const std::string& text, const std::string& option);
 
+// A switch given as --NAME or --no-NAME, or not at all (then the blade file's "model" block decides).
+struct SwitchFlag {
+  bool on = false, off = false;
+  std::optional<bool> value() const { return on ? std::optional(true) : off ? std::optional(false) : std::nullopt; }
+};
+
+// The steady model's switches (model.md §3). Each flag given overrides the blade file's "model" block,
+// whose unstated keys are BemOptions' defaults.
 struct ModelFlags {
-  bool no_tip_loss = false, no_hub_loss = false, no_wake_rotation = false, no_drag_in_induction = false;
-  std::string high_induction = "buhl";
-  std::string reynolds = "undisturbed";
+  SwitchFlag tip_loss, hub_loss, wake_rotation, drag_in_induction;
+  std::optional<std::string> high_induction, reynolds;
   void add_to(CLI::App& app);
-  BemOptions options() const;
+  // `model` (the blade file's) with the flags given applied.
+  BemOptions options(const BemOptions& model) const;
 };
 
 // Inflow and site flags shared by curve and loads (model.md §5, §6, §8).
@@ -32,7 +40,7 @@ struct InflowFlags {
   std::string shear = "uniform";  // uniform | power:ALPHA | log:Z0 | table:FILE.csv
   std::optional<double> hub_depth, water_depth;
   int azimuths = 16;
-  std::string skew = "pitt-peters";
+  std::optional<std::string> skew;  // pitt-peters | glauert | none; else the blade file's model
   std::optional<double> cavitation_sf;
   void add_to(CLI::App& app);
   void apply(BemOptions& options) const;
@@ -43,6 +51,7 @@ struct InflowFlags {
 struct LoadedRotor {
   io::BladeFile file;
   Rotor rotor;
+  BemOptions options;  // the blade file's model with the command line's flags applied
 };
 
 // --elements N[:uniform|cosine] | stations, on every command that solves: overrides the blade file's
@@ -54,8 +63,9 @@ struct RotorFlags {
   void add_to(CLI::App& app);
   // The flag's elements (nullopt when not given); InputError naming --elements when malformed.
   std::optional<Elements> parsed() const;
-  // `options` and `speed` (m/s) set the estimate's model and Reynolds number; outputs never depend on it.
-  LoadedRotor load(const std::string& path, const BemOptions& options, double speed) const;
+  // The options are the blade file's model with `model`'s and `inflow`'s flags applied; they and `speed`
+  // (m/s) set the estimate's model and Reynolds number; outputs never depend on the estimate.
+  LoadedRotor load(const std::string& path, const ModelFlags& model, const InflowFlags& inflow, double speed) const;
 
  private:
   std::string command_ = "hydrobem";

@@ -74,9 +74,8 @@ int run(const CurveArgs& a) {
   g.yaw = parse_list(a.yaw, "--yaw");
   for (double y : g.yaw) require_range(y, "--yaw", -89.0, 89.0);
   set_threads(a.threads);
-  BemOptions options = a.model.options();
-  a.inflow.apply(options);
-  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, g.speed.front());
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, a.model, a.inflow, g.speed.front());
+  const BemOptions& options = lr.options;
   g.tilt = a.tilt ? parse_list(*a.tilt, "--tilt") : std::vector<double>{lr.file.blade.tilt / deg};
   for (double t : g.tilt) require_range(t, "--tilt", -89.0, 89.0);
   const Environment env = a.inflow.environment(lr.file);

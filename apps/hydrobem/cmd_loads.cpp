@@ -44,9 +44,8 @@ int run(const LoadsArgs& a) {
   require_range(a.pitch, "--pitch", -180.0, 180.0);
   require_range(a.yaw, "--yaw", -89.0, 89.0);
   require_range(a.azimuth, "--azimuth", -360.0, 360.0);
-  BemOptions options = a.model.options();
-  a.inflow.apply(options);
-  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, a.speed);
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, a.model, a.inflow, a.speed);
+  const BemOptions& options = lr.options;
   const double tilt = a.tilt.value_or(lr.file.blade.tilt / deg);
   require_range(tilt, "--tilt", -89.0, 89.0);
   const Environment env = a.inflow.environment(lr.file);

@@ -60,6 +60,8 @@ void write_best(const std::string& path, const Study& s, const OptimizeResult& r
   bf.blade = r.best_blade;
   bf.fluid = s.env.fluid;
   bf.site = s.env.site;
+  bf.model = s.model;  // the switches it was optimised under: every command then solves it so
+  bf.model_stated = true;
   const fs::path target(path);
   const fs::path dir = target.parent_path(), folder = target.stem().string() + "_airfoils";
   if (!bf.blade.airfoils.empty()) fs::create_directories(dir / folder);

@@ -91,9 +91,8 @@ int run(const PowerCurveArgs& a) {
   const double rpm = 2.0 * pi / 60.0;
   std::optional<Resource> resource;
   if (a.resource) resource = parse_resource(*a.resource);
-  BemOptions options = a.model.options();
-  a.inflow.apply(options);
-  const LoadedRotor lr = a.rotor_flags.load(a.blade, options, *std::max_element(speeds.begin(), speeds.end()));
+  const LoadedRotor lr = a.rotor_flags.load(a.blade, a.model, a.inflow, *std::max_element(speeds.begin(), speeds.end()));
+  const BemOptions& options = lr.options;
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
 

@@ -179,6 +179,8 @@ TEST_CASE("optimize: the RM1 max-cp study's best.json meets every constraint whe
 // ---------------------------------------------------------------------------------------------
 // Acceptance 3
 
+// Fitted under a model other than the defaults (no hub loss, Spera's correction, as the thesis rotor's fit):
+// best.json carries it, so curve reproduces the target from best.json without flags (issue 17 part 3).
 TEST_CASE("optimize: a fit from a perturbed RM1 (chord x1.3, twist +3 deg) recovers RM1's Cp and Ct curves",
           "[cli][optimize]") {
   const std::string dir = temp_dir("optimize-fit");
@@ -188,13 +190,14 @@ TEST_CASE("optimize: a fit from a perturbed RM1 (chord x1.3, twist +3 deg) recov
     st["twist_deg"] = st["twist_deg"].get<double>() + 3.0;
   }
   write_text(fs::path(dir) / "perturbed.json", perturbed.dump(2));
-  const std::string tsrs = " --speed 2 --tsr 1:9:0.5 --format csv";
-  const auto target = run_cli("curve " + q(source_path("blades/rm1.json")) + tsrs + " -o target.csv", dir);
+  const std::string tsrs = " --speed 2 --tsr 1:9:0.5 --format csv", model = " --no-hub-loss --high-induction spera";
+  const auto target = run_cli("curve " + q(source_path("blades/rm1.json")) + tsrs + model + " -o target.csv", dir);
   INFO(target.err);
   REQUIRE(target.exit_code == 0);
 
   const json study = json::parse(R"({ "schema_version": 1, "start": "perturbed.json",
     "operating": { "speed_mps": 2.0, "tsr": 7.0 },
+    "model": { "hub_loss": false, "high_induction": "spera" },
     "variables": {
       "chord": { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_m": [0.05, 3.0] },
       "twist": { "r_over_R": [0.1, 0.3, 0.5, 0.7, 0.9, 1.0], "bounds_deg": [-10, 40] } },
@@ -205,9 +208,14 @@ TEST_CASE("optimize: a fit from a perturbed RM1 (chord x1.3, twist +3 deg) recov
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
 
+  const json best = json::parse(slurp(fs::path(dir) / "best.json"));
+  REQUIRE(best.contains("model"));
+  CHECK(best["model"]["hub_loss"] == false);
+  CHECK(best["model"]["high_induction"] == "spera");
+  CHECK(best["model"]["tip_loss"] == true);
   const Table want = table(slurp(fs::path(dir) / "target.csv"));
-  const Table got = cli_table("curve best.json" + tsrs, dir);
-  const Table start = cli_table("curve perturbed.json" + tsrs, dir);
+  const Table got = cli_table("curve best.json" + tsrs, dir);  // no model flags: best.json's model
+  const Table start = cli_table("curve perturbed.json" + tsrs + model, dir);
   REQUIRE(want.rows.size() == 17);
   CHECK(column(got, "tsr") == column(want, "tsr"));
   const double rms_cp = rms(column(got, "cp"), column(want, "cp")), rms_ct = rms(column(got, "ct"), column(want, "ct"));

@@ -149,7 +149,7 @@ std::vector<BadCase> bad_cases() {
        "/pitch_deg/interpolation", R"(must be "step" or "linear" (got "cubic"))"},
       {"bad initial_wake", [](json& c) { c["initial_wake"] = "warm"; }, "/initial_wake", R"((got "warm"))"},
       {"bad skew", [](json& c) { c["skew"] = "coleman"; }, "/skew", R"(must be "pitt-peters", "glauert" or "none" (got "coleman"))"},
-      {"bad high_induction", [](json& c) { c["high_induction"] = "buhl"; }, "/high_induction", R"((got "buhl"))"},
+      {"bad high_induction", [](json& c) { c["high_induction"] = "glauert"; }, "/high_induction", R"((got "glauert"))"},
       {"bad body_motion string", [](json& c) { c["body_motion"] = "floating"; }, "/body_motion", R"((got "floating"))"},
       {"out-of-range yaw", [](json& c) { c["yaw_deg"] = 95; }, "/yaw_deg", "must be <= 89 (got 95)"},
       {"out-of-range yaw in a table", [](json& c) { c["yaw_deg"] = {{"table", {{0, 0}, {0.5, -90}}}}; }, "/yaw_deg/table/1/1",

@@ -311,6 +311,70 @@ TEST_CASE("blade file: elements", "[io][blade_file]") {
   }
 }
 
+// The "model" block (issue 17 part 3): the steady switches a rotor was made under, the solvers' defaults.
+TEST_CASE("blade file: the model block", "[io][blade_file][model]") {
+  SECTION("absent: BemOptions' defaults, not stated") {
+    const fs::path p = fresh_dir("model-absent") / "blade.json";
+    write_text(p, nrel().dump(2));
+    const auto bf = hydrobem::io::read_blade_file(p.string());
+    CHECK_FALSE(bf.model_stated);
+    CHECK(bf.model.tip_loss);
+    CHECK(bf.model.hub_loss);
+    CHECK(bf.model.high_induction == hydrobem::HighInduction::buhl);
+  }
+  SECTION("every key read; unstated keys keep the defaults") {
+    json j = nrel();
+    j["model"] = {{"hub_loss", false}, {"high_induction", "spera"}, {"wake_rotation", false}, {"reynolds", "induced"},
+                  {"skew", "glauert"}};
+    const fs::path p = fresh_dir("model-read") / "blade.json";
+    write_text(p, j.dump(2));
+    const auto bf = hydrobem::io::read_blade_file(p.string());
+    CHECK(bf.model_stated);
+    CHECK(bf.model.tip_loss);  // unstated
+    CHECK_FALSE(bf.model.hub_loss);
+    CHECK(bf.model.high_induction == hydrobem::HighInduction::spera);
+    CHECK_FALSE(bf.model.wake_rotation);
+    CHECK(bf.model.drag_in_induction);  // unstated
+    CHECK(bf.model.reynolds == hydrobem::ReynoldsBasis::induced);
+    CHECK(bf.model.skew == hydrobem::SkewModel::glauert);
+  }
+  SECTION("an unknown correction is named with the allowed ones") {
+    json j = nrel();
+    j["model"] = {{"high_induction", "glauert"}};
+    const auto [path, o] = load_json("model-induction", j);
+    CHECK_PROBLEM(path, o, "/model/high_induction", R"(must be "buhl", "spera" or "none" (got "glauert"))");
+  }
+  SECTION("a mistyped switch") {
+    json j = nrel();
+    j["model"] = {{"tip_loss", "yes"}};
+    const auto [path, o] = load_json("model-type", j);
+    CHECK_PROBLEM(path, o, "/model/tip_loss", "must be true or false (got string)");
+  }
+  SECTION("an unknown key (the cavitation factor is a site's and a command's, not the rotor's)") {
+    json j = nrel();
+    j["model"] = {{"cavitation_sf", 1.5}};
+    const auto [path, o] = load_json("model-unknown", j);
+    CHECK_PROBLEM(path, o, "/model/cavitation_sf", "unknown key (allowed: ");
+  }
+  SECTION("written back by blade_file_json only when stated, and read back the same") {
+    auto a = hydrobem::io::read_blade_file(source("blades/rm1.json").string());
+    for (auto& ref : a.airfoils) ref.file = source("blades/" + ref.file).string();  // absolute
+    CHECK(json::parse(hydrobem::io::blade_file_json(a)).count("model") == 0);
+    a.model.hub_loss = false;
+    a.model.high_induction = hydrobem::HighInduction::none;
+    a.model.skew = hydrobem::SkewModel::none;
+    a.model_stated = true;
+    const fs::path d = fresh_dir("model-roundtrip");
+    write_text(d / "blade.json", hydrobem::io::blade_file_json(a));
+    const auto b = hydrobem::io::read_blade_file((d / "blade.json").string());
+    CHECK(b.model_stated);
+    CHECK_FALSE(b.model.hub_loss);
+    CHECK(b.model.high_induction == hydrobem::HighInduction::none);
+    CHECK(b.model.skew == hydrobem::SkewModel::none);
+    CHECK(b.model.tip_loss);
+  }
+}
+
 TEST_CASE("blade file: fluid properties", "[io][blade_file]") {
   SECTION("negative density") {
     json j = nrel();

@@ -65,7 +65,7 @@ TEST_CASE("simulation case: the minimal case loads with its defaults", "[io][sim
   CHECK(c.azimuths == 36);
   CHECK(c.initial_wake == hydrobem::InitialWake::steady);
   CHECK(c.dynamic_wake);
-  CHECK(c.options.high_induction == hydrobem::HighInduction::spera);
+  CHECK(c.options.high_induction == hydrobem::HighInduction::buhl);  // curve's default (model.md §7 item 10)
   CHECK(c.options.skew == hydrobem::SkewModel::pitt_peters);
   CHECK(c.options.tip_loss);
   CHECK(c.options.hub_loss);
@@ -460,6 +460,28 @@ TEST_CASE("simulation case: the blade file", "[io][simulation_case]") {
   }
 }
 
+// A blade file's "model" block sets the case's defaults; the case's own keys override it (issue 17 part 3).
+TEST_CASE("simulation case: the blade file's model block, overridden by the case's keys", "[io][simulation_case][model]") {
+  const fs::path dir = case_dir("blade-model");
+  json blade = hydrobem::test::shipped_blade_json("rm1.json");
+  blade["model"] = {{"hub_loss", false}, {"high_induction", "spera"}, {"skew", "glauert"}};
+  write_text(dir / "fitted.json", blade.dump(2));
+  write_text(dir / "case.json", with("/blade", "fitted.json").dump(2));
+  const auto inherited = hydrobem::io::read_simulation_case((dir / "case.json").string());
+  CHECK_FALSE(inherited.options.hub_loss);
+  CHECK(inherited.options.tip_loss);
+  CHECK(inherited.options.high_induction == hydrobem::HighInduction::spera);
+  CHECK(inherited.options.skew == hydrobem::SkewModel::glauert);
+  json c = with("/blade", "fitted.json");
+  c["hub_loss"] = true;
+  c["high_induction"] = "none";
+  write_text(dir / "case.json", c.dump(2));
+  const auto overridden = hydrobem::io::read_simulation_case((dir / "case.json").string());
+  CHECK(overridden.options.hub_loss);
+  CHECK(overridden.options.high_induction == hydrobem::HighInduction::none);
+  CHECK(overridden.options.skew == hydrobem::SkewModel::glauert);  // still the blade file's
+}
+
 TEST_CASE("simulation case: the case's depths override the blade file's within its ranges", "[io][simulation_case]") {
   SECTION("a negative hub depth") {
     const auto [path, o] = load("depth-negative", with("/hub_depth_m", -1));
@@ -591,11 +613,7 @@ TEST_CASE("simulation case: names outside their sets", "[io][simulation_case]") 
   }
   SECTION("high_induction") {
     const auto [path, o] = load("enum-induction", with("/high_induction", "glauert"));
-    CHECK_PROBLEM(path, o, "/high_induction", R"(must be "spera" or "none" (got "glauert"))");
-  }
-  SECTION("high_induction buhl, with the reason") {
-    const auto [path, o] = load("enum-buhl", with("/high_induction", "buhl"));
-    CHECK_PROBLEM(path, o, "/high_induction", "Spera/Glauert f_g correction of model.md §7 item 4");
+    CHECK_PROBLEM(path, o, "/high_induction", R"(must be "buhl", "spera" or "none" (got "glauert"))");
   }
   SECTION("reynolds") {
     const auto [path, o] = load("enum-reynolds", with("/reynolds", "local"));

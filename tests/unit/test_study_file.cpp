@@ -139,6 +139,23 @@ TEST_CASE("study file: the minimal study loads with its defaults", "[io][study_f
   CHECK_FALSE(s.check_transients);
 }
 
+// The start blade's "model" block is the study's default model; the study's "model" overrides it key by key.
+TEST_CASE("study file: the start blade's model block, overridden by the study's model", "[io][study_file][model]") {
+  const fs::path dir = study_dir("blade-model");
+  json blade = hydrobem::test::shipped_blade_json("rm1.json");
+  blade["model"] = {{"hub_loss", false}, {"high_induction", "spera"}};
+  write_text(dir / "fitted.json", blade.dump(2));
+  json st = with("/start", "fitted.json");
+  const hydrobem::Study inherited = read_good(dir, st);
+  CHECK_FALSE(inherited.model.hub_loss);
+  CHECK(inherited.model.high_induction == hydrobem::HighInduction::spera);
+  CHECK(inherited.model.tip_loss);
+  st["model"] = {{"high_induction", "none"}};
+  const hydrobem::Study overridden = read_good(dir, st);
+  CHECK_FALSE(overridden.model.hub_loss);  // still the blade file's
+  CHECK(overridden.model.high_induction == hydrobem::HighInduction::none);
+}
+
 TEST_CASE("study file: the issue's example converts to SI", "[io][study_file]") {
   json e = example();
   e["model"] = {{"tip_loss", false}, {"hub_loss", false}, {"high_induction", "spera"}, {"wake_rotation", false},

@@ -48,19 +48,22 @@ TEST_CASE("without the dynamic wake the first step already equals the steady sol
   }
 }
 
-TEST_CASE("in 20 degrees of yaw the mean power is within 3 % of the steady off-axis solution", "[unsteady][yaw]") {
-  for (const SkewModel skew : {SkewModel::pitt_peters, SkewModel::glauert}) {
-    SimulationCase c = test::constant_case("rm1", 2.0, 7.0, 0.02, 60.0, 36);
-    c.yaw = Schedule::constant(20.0 * deg);
-    c.options.skew = skew;
-    const RotorPerformance ref = steady_at(c, 0.0, c.rotor_speed.at(0.0));
-    const auto r = rows(c);
-    const double p = mean_over(r, Channel::power, 30.0);
-    const double p0 = steady_at(test::constant_case("rm1", 2.0, 7.0, 0.02, 1.0), 0.0, c.rotor_speed.at(0.0)).power;
-    INFO((skew == SkewModel::glauert ? "glauert" : "pitt-peters") << ": unsteady " << p << " W, steady " << ref.power
-                                                                   << " W, axial " << p0 << " W");
-    CHECK(rel(p, ref.power) < 0.03);
-    CHECK(p < p0);  // yaw costs power
+// Each §3 correction with both skew factors (model.md §7 items 6 and 10).
+TEST_CASE("in 20 degrees of yaw the mean power is within 0.5 % of the steady off-axis solution", "[unsteady][yaw]") {
+  for (const HighInduction h : {HighInduction::buhl, HighInduction::spera, HighInduction::none}) {
+    for (const SkewModel skew : {SkewModel::pitt_peters, SkewModel::glauert}) {
+      SimulationCase c = test::constant_case("rm1", 2.0, 7.0, 0.02, 60.0, 36, h);
+      c.yaw = Schedule::constant(20.0 * deg);
+      c.options.skew = skew;
+      const RotorPerformance ref = steady_at(c, 0.0, c.rotor_speed.at(0.0));
+      const auto r = rows(c);
+      const double p = mean_over(r, Channel::power, 30.0);
+      const double p0 = steady_at(test::constant_case("rm1", 2.0, 7.0, 0.02, 1.0, 8, h), 0.0, c.rotor_speed.at(0.0)).power;
+      INFO("correction " << int(h) << ", " << (skew == SkewModel::glauert ? "glauert" : "pitt-peters") << ": unsteady " << p
+                         << " W, steady " << ref.power << " W, axial " << p0 << " W");
+      CHECK(rel(p, ref.power) < 0.005);
+      CHECK(p < p0);  // yaw costs power
+    }
   }
 }
 

@@ -64,29 +64,6 @@ inline double atan2_approx(double y, double x) {
   return steep ? 0.5 * pi - t : t;
 }
 
-// Axial induction from k (φ > 0) with the chosen high-induction branch; inline in the residual.
-inline double induction_from(double k, double F, const BemOptions& o) {
-  switch (o.high_induction) {
-    case HighInduction::none:
-      return k / (1.0 + k);
-    case HighInduction::buhl: {  // model.md §3, Buhl (2005)
-      if (k <= 2.0 / 3.0) return k / (1.0 + k);
-      const double g1 = 2.0 * F * k - (10.0 / 9.0 - F);
-      const double g2 = 2.0 * F * k - F * (4.0 / 3.0 - F);
-      const double g3 = 2.0 * F * k - (25.0 / 9.0 - 2.0 * F);
-      if (std::fabs(g3) < 1e-6) return 1.0 - 1.0 / (2.0 * std::sqrt(g2));
-      return (g1 - std::sqrt(g2)) / g3;
-    }
-    case HighInduction::spera: {  // model.md §3, Spera with a_c (seed thesis eq. 13)
-      const double a = k / (1.0 + k), ac = o.spera_ac;
-      if (a <= ac) return a;
-      const double b = 2.0 * k + 1.0 - 2.0 * ac;
-      return (b - std::sqrt(b * b - 4.0 * k * (k - ac * ac))) / (2.0 * k);
-    }
-  }
-  return k / (1.0 + k);
-}
-
 // Ning's residual for one element solve, with what does not depend on φ computed once.
 class Residual {
  public:
@@ -117,7 +94,7 @@ class Residual {
     in.kp = o_.wake_rotation ? sigma_p_ * ct / (4.0 * in.F * sp * cp) : 0.0;
     in.ap = in.kp / (1.0 - in.kp);
     if (phi > 0.0) {  // momentum / windmill region
-      in.a = induction_from(in.k, in.F, o_);
+      in.a = axial_induction(in.k, in.F, o_);
       in.residual = sp / (1.0 - in.a) - cp * (1.0 - in.kp) * inv_lambda_r_;
     } else {  // propeller brake: a = k/(k − 1); written without the division so it stays continuous
       in.a = in.k > 1.0 ? in.k / (in.k - 1.0) : 0.0;
@@ -147,7 +124,6 @@ double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o) {
   return loss_factor(loss_geometry(s, o), sin_phi);
 }
 
-double axial_induction(double k, double F, const BemOptions& o) { return induction_from(k, F, o); }
 
 Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o) {
   return Residual(s, v, re, o)(phi);

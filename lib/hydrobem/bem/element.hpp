@@ -7,6 +7,7 @@
 #include <numbers>
 #include <vector>
 
+#include "hydrobem/bem/high_induction.hpp"
 #include "hydrobem/bem/options.hpp"
 #include "hydrobem/core/atan2.hpp"
 #include "hydrobem/geometry/rotor.hpp"
@@ -95,9 +96,6 @@ inline double loss_factor(const LossGeometry& g, double sin_phi) {
 
 // Prandtl tip × hub loss at |sin φ| (model.md §3); 1 where the switches are off.
 double loss_factor(const BladeSection& s, double sin_phi, const BemOptions& o);
-
-// Axial induction from the loading parameter k with the chosen high-induction branch (φ > 0).
-double axial_induction(double k, double F, const BemOptions& o);
 
 // Ning's residual and the induction at a trial φ (model.md §3), polar looked up at Reynolds number re.
 Induction evaluate(const BladeSection& s, LocalInflow v, double phi, double re, const BemOptions& o);

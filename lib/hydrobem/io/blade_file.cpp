@@ -10,6 +10,7 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/io/json_object.hpp"
+#include "hydrobem/io/model_switches.hpp"
 #include "hydrobem/io/output.hpp"
 
 namespace hydrobem::io {
@@ -189,6 +190,12 @@ BladeFile read_blade_file(const std::string& path) {
   if (const json* rc = root.member("rotational_correction", false)) read_rotational_correction(*rc, "/rotational_correction", b, p);
 
   if (const json* e = root.member("elements", false)) read_elements(*e, "/elements", b, p);
+  if (const json* m = root.member("model", false)) {
+    JsonObject mo(*m, "/model", p);
+    read_model_switches(mo, bf.model);
+    mo.reject_unknown();
+    bf.model_stated = true;
+  }
   root.reject_unknown();
 
   // Rules on the assembled blade (airfoils stand in by name until their polars are read). Fields the
@@ -266,6 +273,7 @@ std::string blade_file_json(const BladeFile& bf) {
     j["elements"] = {{"count", b.elements.spec.count}, {"spacing", b.elements.spec.spacing == Spacing::uniform ? "uniform" : "cosine"}};
   else if (b.elements.source == Elements::Source::stations)
     j["elements"] = "stations";
+  if (bf.model_stated) j["model"] = model_switches_json(bf.model);
   return j.dump(2) + "\n";
 }
 

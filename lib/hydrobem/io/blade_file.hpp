@@ -1,9 +1,11 @@
 #pragma once
-// The blade file (JSON, schema_version 1): rotor, stations, airfoils, optional elements, fluid and site.
+// The blade file (JSON, schema_version 1): rotor, stations, airfoils, optional elements, model switches,
+// fluid and site.
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hydrobem/bem/options.hpp"
 #include "hydrobem/geometry/blade.hpp"
 #include "hydrobem/inflow/fluid.hpp"
 #include "hydrobem/io/polar_file.hpp"
@@ -23,6 +25,10 @@ struct BladeFile {
   Fluid fluid;
   Site site;
   std::vector<AirfoilRef> airfoils;  // parallel to blade.airfoils
+  // The "model" block: the steady switches the rotor was made or fitted with, the defaults of every
+  // command that solves it (flags and case/study files override them). Unstated keys keep BemOptions'.
+  BemOptions model;
+  bool model_stated = false;  // the file has a "model" block (written back only then)
 };
 
 // Why a hub or water depth (m) is out of the blade file's range, or nullopt (the case file's overrides too).

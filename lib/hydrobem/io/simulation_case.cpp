@@ -12,6 +12,7 @@
 #include "hydrobem/io/blade_file.hpp"
 #include "hydrobem/io/json_object.hpp"
 #include "hydrobem/io/json_rules.hpp"
+#include "hydrobem/io/model_switches.hpp"
 #include "hydrobem/io/motion_table.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
@@ -190,23 +191,9 @@ BodyMotion read_body_motion(const json& j, const fs::path& dir, Problems& p) {
 
 // The model switches shared with the steady solver (model.md §3, §6).
 void read_options(JsonObject& root, BemOptions& o) {
-  Problems& p = root.problems();
-  if (const auto s = root.string("high_induction", false)) {
-    const std::string note = *s == "buhl" ? ": the unsteady model uses the Spera/Glauert f_g correction of model.md §7 item 4" : "";
-    if (const auto v = match<HighInduction>(*s, {{"spera", HighInduction::spera}, {"none", HighInduction::none}}, root.at("high_induction"), p, note))
-      o.high_induction = *v;
-  } else {
-    o.high_induction = HighInduction::spera;
-  }
-  if (const auto v = choice<SkewModel>(root, "skew", false,
-                                       {{"pitt-peters", SkewModel::pitt_peters}, {"glauert", SkewModel::glauert}, {"none", SkewModel::none}}))
-    o.skew = *v;
-  o.tip_loss = root.boolean("tip_loss", false).value_or(true);
-  o.hub_loss = root.boolean("hub_loss", false).value_or(true);
-  o.wake_rotation = root.boolean("wake_rotation", false).value_or(true);
-  o.drag_in_induction = root.boolean("drag_in_induction", false).value_or(true);
-  if (const auto v = choice<ReynoldsBasis>(root, "reynolds", false, {{"undisturbed", ReynoldsBasis::undisturbed}, {"induced", ReynoldsBasis::induced}}))
-    o.reynolds = *v;
+  // Every §3 correction, Buhl's by default as `curve` (model.md §7 item 10); unstated switches are the
+  // blade file's "model" block's.
+  read_model_switches(root, o);
   // The range of --cavitation-sf.
   if (const auto v = ranged(root, "cavitation_sf", false, {1.0, 100.0})) o.cavitation_safety_factor = *v;
 }
@@ -426,7 +413,10 @@ SimulationCase read_simulation_case(const std::string& path) {
 
   std::optional<BladeFile> blade;
   if (const auto file = root.string("blade", true)) blade = referenced(dir / *file, "/blade", "blade file", p, read_blade_file);
-  if (blade) c.env = {blade->fluid, blade->site, {}};
+  if (blade) {
+    c.env = {blade->fluid, blade->site, {}};
+    c.options = blade->model;
+  }
   read_site(root, c.env.site, blade.has_value());
   std::optional<WavesBlock> waves;
   if (const json* w = root.member("waves", false)) {

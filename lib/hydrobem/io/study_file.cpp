@@ -15,6 +15,7 @@
 #include "hydrobem/io/control_settings.hpp"
 #include "hydrobem/io/json_object.hpp"
 #include "hydrobem/io/json_rules.hpp"
+#include "hydrobem/io/model_switches.hpp"
 #include "hydrobem/io/polar_file.hpp"
 #include "hydrobem/io/resource_file.hpp"
 #include "hydrobem/io/value_list.hpp"
@@ -190,6 +191,7 @@ bool read_start(const json& j, const fs::path& dir, Study& s, Problems& p) {
     s.blade = bf->blade;
     s.env.fluid = bf->fluid;
     s.env.site = bf->site;
+    s.model = bf->model;
     return true;
   }
   if (!j.is_object()) {
@@ -221,18 +223,10 @@ void read_operating(const json& j, Operating& op, Problems& p) {
   o.reject_unknown();
 }
 
-// The steady solver's switches (model.md §3), defaults as BemOptions.
+// The steady solver's switches (model.md §3): the start blade file's "model" block, else BemOptions'.
 void read_model(const json& j, BemOptions& m, Problems& p) {
   JsonObject o(j, "/model", p);
-  m.tip_loss = o.boolean("tip_loss", false).value_or(m.tip_loss);
-  m.hub_loss = o.boolean("hub_loss", false).value_or(m.hub_loss);
-  if (const auto v = choice<HighInduction>(o, "high_induction", false,
-                                           {{"buhl", HighInduction::buhl}, {"spera", HighInduction::spera}, {"none", HighInduction::none}}))
-    m.high_induction = *v;
-  m.wake_rotation = o.boolean("wake_rotation", false).value_or(m.wake_rotation);
-  m.drag_in_induction = o.boolean("drag_in_induction", false).value_or(m.drag_in_induction);
-  if (const auto v = choice<ReynoldsBasis>(o, "reynolds", false, {{"undisturbed", ReynoldsBasis::undisturbed}, {"induced", ReynoldsBasis::induced}}))
-    m.reynolds = *v;
+  read_model_switches(o, m);
   o.reject_unknown();
 }
 

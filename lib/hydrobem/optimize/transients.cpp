@@ -15,7 +15,6 @@ std::vector<TransientReport> check_transients(const Study& s, const DesignPoint&
   base.rotor = d.rotor;
   base.env = s.env;
   base.options = s.model;
-  if (base.options.high_induction == HighInduction::buhl) base.options.high_induction = HighInduction::spera;
   base.azimuths = 8;
   base.initial_wake = InitialWake::steady;
   const double U = s.operating.speed, R = d.rotor.disc_radius(), omega = d.tsr * U / R;

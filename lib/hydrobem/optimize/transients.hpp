@@ -9,8 +9,7 @@
 namespace hydrobem {
 
 // Each step at 0.5 τ1 (Øye's τ1 at the design point), run to 8.5 τ1 with Δt = τ1/200 on 8 azimuths
-// (axial uniform flow: every azimuth alike). The unsteady model's high-induction form is Spera's (its
-// only one besides none, model.md §7 item 4), whatever the study's steady model uses.
+// (axial uniform flow: every azimuth alike), with the study's model switches (model.md §7 item 10).
 std::vector<TransientReport> check_transients(const Study& s, const DesignPoint& d, const TransientCheck& t);
 
 }  // namespace hydrobem

@@ -31,7 +31,7 @@ struct TimeSettings {
 struct SimulationCase {
   Rotor rotor;
   Environment env;
-  // high_induction (spera | none), skew (pitt_peters | glauert | none), tip/hub loss, wake rotation,
+  // high_induction (buhl | spera | none; Buhl by default, as curve), skew (pitt_peters | glauert | none), tip/hub loss, wake rotation,
   // drag in induction, Reynolds basis, cavitation safety factor: the same switches as the steady solver.
   BemOptions options;
   TimeSettings time;

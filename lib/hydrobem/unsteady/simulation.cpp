@@ -231,9 +231,8 @@ void quasi_steady_induction(const BladeSection& s, const LossGeometry& loss, Loc
   const double q = 0.5 * fluid.density * W * s.chord;  // ½ρW²c / W
   const double pn = o.drag_in_induction ? e.normal : e.cl * rel.vy * q;
   const double pt = o.drag_in_induction ? e.tangential : e.cl * rel.vx * q;
-  double fg = 1.0;  // Glauert/Spera's f_g (model.md §7 item 4), the "spera" branch of §3
-  const double a = -wn / speed, ac = o.spera_ac;
-  if (o.high_induction == HighInduction::spera && a > ac) fg = (ac / a) * (2.0 - ac / a);
+  // f_g of the chosen §3 correction (model.md §7 items 4 and 10), so the steady state is `curve`'s.
+  const double fg = momentum_factor(-wn / speed, F, o);
   // |V0' + f_g n (n·W)| with V0'·n = v0.vx; |v0.vx + f_g W_n| when speed = |v0.vx|.
   const double den = std::sqrt(std::max(speed * speed + fg * wn * (2.0 * v0.vx + fg * wn), 0.0));
   if (!(den > 0.0)) return;
