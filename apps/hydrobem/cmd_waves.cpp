@@ -1,6 +1,7 @@
 // hydrobem waves: the wave kinematics a case's "waves" block makes (model.md §8) — surface elevation, orbital
 // velocity and dynamic pressure in time at points of the earth frame, streamed as CSV; the realised Hs and Tp
-// of each point's elevation record on stderr, beside the sea state asked for.
+// of each point's elevation record on stderr, beside the sea state asked for, and the library's note when the
+// record cannot hold that sea state (model.md §8).
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -142,6 +143,7 @@ int run(const WavesArgs& a) {
     if (points[k].z > 0.0) line += "; above the mean surface: the values at z = 0";
     std::fprintf(stderr, "%s\n", line.c_str());
   }
+  if (const std::string note = record_note(field, duration); !note.empty()) std::fprintf(stderr, "hydrobem waves: warning: %s\n", note.c_str());
   return 0;
 }
 
@@ -163,7 +165,8 @@ Command add_waves(CLI::App& root) {
       "origin above the hub (at z = -hub_depth). Rows at t = 0, step, 2 step, ... up to the duration, by time then\n"
       "point (point = the --point's place, from 1): time_s,point,x_m,y_m,z_m,elevation_m,u_mps,v_mps,w_mps,\n"
       "dynamic_pressure_Pa (the pressure beyond the hydrostatic; above the mean surface the values at z = 0).\n"
-      "stderr: each point's realised Hs (4 std of the elevation) and Tp (the periodogram's peak) beside the case's.");
+      "stderr: each point's realised Hs (4 std of the elevation) and Tp (the periodogram's peak) beside the case's,\n"
+      "and a warning when the record is too short for its components to hold the sea state at a point.");
   return {app, [args] { return run(*args); }};
 }
 

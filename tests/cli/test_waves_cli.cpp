@@ -334,7 +334,7 @@ TEST_CASE("waves cli: stderr shows the realised Hs and Tp of each point's record
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 2);
     CHECK_THAT(r.err, Contains("point 2 (40, -10, -5): realised Hs ") && Contains("(sea state: Hs 2 m, Tp 7 s; 40 components)"));
     // One 30-minute record of 40 components: its Hs and Tp scatter about the sea state's by a few percent
-    // (2.01 m and 6.73 s seen at both points; a 3 h record is within 0.7 %, tests/unit/test_waves.cpp).
+    // (2.04 m and 7.09–7.12 s seen; a 3 h record is within 0.7 %, tests/unit/test_waves.cpp).
     for (const char* point : {"point 1 (", "point 2 ("}) {
       const std::string line = r.err.substr(r.err.find(point));
       INFO(point);
@@ -342,6 +342,28 @@ TEST_CASE("waves cli: stderr shows the realised Hs and Tp of each point's record
       CHECK(number_after(line, ", Tp ") == Approx(7.0).epsilon(0.06));
     }
   }
+}
+
+TEST_CASE("waves cli: a record too short for its components to hold the sea state says so on stderr", "[cli][waves]") {
+  // 40 × 10 components (the thesis' sea) at least 0.0039 rad/s apart: an hour resolves every pair, 600 s cannot
+  // (it would need 0.0105 rad/s, more than 400 components leave in 3.14 rad/s; model.md §8).
+  const std::string dir = temp_dir("waves-record-note");
+  json w = jonswap;
+  w["directions"] = 10;
+  w["spreading_exponent"] = 24;
+  write_text(dir + "/case.json", wave_case(w).dump(2));
+  const auto short_run = run_cli("waves case.json --duration 600 --step 0.5 -o /dev/null", dir);
+  INFO(short_run.err);
+  REQUIRE(short_run.exit_code == 0);
+  CHECK_THAT(short_run.err, Contains("(sea state: Hs 2 m, Tp 7 s; 400 components)") &&
+                                Contains("\nhydrobem waves: warning: two components are 0.00") && Contains("longer than this 600 s record") &&
+                                Contains("depend on the phases"));
+  CHECK(std::count(short_run.err.begin(), short_run.err.end(), '\n') == 2);
+  const auto hour = run_cli("waves case.json --duration 3600 --step 1 -o /dev/null", dir);
+  INFO(hour.err);
+  REQUIRE(hour.exit_code == 0);
+  CHECK_THAT(hour.err, !Contains("warning"));
+  CHECK(std::count(hour.err.begin(), hour.err.end(), '\n') == 1);
 }
 
 TEST_CASE("waves cli: bad options and a case without waves exit 2 naming them - no output written", "[cli][waves][errors]") {

@@ -2,6 +2,7 @@
 // dispersion against its deep- and shallow-water limits and the deep-water Doppler closed form, the
 // kinematics against the linear-theory formulas, and a long simulated record against its sea state.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -317,7 +318,7 @@ TEST_CASE("zero height gives no components", "[waves]") {
   CHECK(k.u == 0.0);
 }
 
-TEST_CASE("uniform bins: frequency-major components, jitter inside its bin, A = sqrt(2 S dw w_j)", "[waves]") {
+TEST_CASE("uniform bins: a sub-bin per component, each at its own frequency, A = sqrt(2 S dw_sub), directions stratified on D", "[waves]") {
   WaveSettings s = sea(SpectrumKind::pierson_moskowitz, 2.0, 8.0);
   s.frequencies = 10;
   s.frequency_range = std::array<double, 2>{0.5, 2.5};
@@ -325,42 +326,79 @@ TEST_CASE("uniform bins: frequency-major components, jitter inside its bin, A = 
   s.spreading_exponent = 2.0;
   const WaveField f = make_wave_field(s, 40.0, 0.0, g, rho);
   REQUIRE(f.components.size() == 30);
-  // Three directions at −60°, 0, 60° with weights ∝ cos²: 1/4, 1, 1/4 over 3/2.
-  const double weights[3] = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 3; ++j) {
-      const WaveComponent& c = f.components[i * 3 + j];
-      CHECK(c.omega == f.components[i * 3].omega);
-      CHECK(c.omega >= 0.5 + 0.2 * i);
-      CHECK(c.omega <= 0.5 + 0.2 * (i + 1));
-      CHECK(c.amplitude == Approx(std::sqrt(2.0 * pm(c.omega, 2.0, 8.0) * 0.2 * weights[j])).epsilon(1e-12));
-      CHECK(std::atan2(c.sin_dir, c.cos_dir) == Approx((j - 1) * two_pi / 6.0).margin(1e-14));
-      CHECK(c.sigma == c.omega);
-      CHECK(c.phase >= 0.0);
-      CHECK(c.phase < two_pi);
+  // Ten bins of 0.2 rad/s, three sub-bins each; directions −60°, 0, 60° with weights ∝ cos²: 1/6, 2/3, 1/6.
+  const double width = 0.2 / 3.0, weights[3] = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
+  for (int q = 0; q < 30; ++q) {
+    const WaveComponent& c = f.components[q];
+    INFO("component " << q);
+    CHECK(c.omega >= 0.5 + width * q);
+    CHECK(c.omega <= 0.5 + width * (q + 1));
+    if (q > 0) CHECK(c.omega - f.components[q - 1].omega >= 0.5 * width * (1.0 - 1e-12));  // half a sub-bin
+    CHECK(c.amplitude == Approx(std::sqrt(2.0 * pm(c.omega, 2.0, 8.0) * width)).epsilon(1e-12));
+    CHECK(c.k == Approx(k_bisection(c.omega, 40.0)).epsilon(1e-13));
+    CHECK(c.sigma == c.omega);
+    CHECK(c.phase >= 0.0);
+    CHECK(c.phase < two_pi);
+  }
+  // Each bin's three directions come from the strata [0, 1/3), [1/3, 2/3), [2/3, 1) of the cumulative weight
+  // (1/6, 5/6, 1), one each: the middle stratum is always 0°, the outer ones −60° or 0° and 0° or 60°. So a
+  // bin holds 0° once to three times and each outer direction at most once — |count − 3 w_j| < 2 in general.
+  int outer = 0;
+  for (int i = 0; i < 10; ++i) {
+    int count[3] = {0, 0, 0};
+    for (int q = 0; q < 3; ++q) {
+      const double beta = std::atan2(f.components[3 * i + q].sin_dir, f.components[3 * i + q].cos_dir);
+      const int j = static_cast<int>(std::lround(beta / (two_pi / 6.0))) + 1;
+      REQUIRE(j >= 0);
+      REQUIRE(j <= 2);
+      CHECK(beta == Approx((j - 1) * two_pi / 6.0).margin(1e-14));
+      ++count[j];
     }
-  // Without jitter: the bin centres.
+    INFO("bin " << i);
+    CHECK(count[1] >= 1);
+    CHECK(count[0] <= 1);
+    CHECK(count[2] <= 1);
+    for (int j = 0; j < 3; ++j) CHECK(std::fabs(count[j] - 3.0 * weights[j]) < 2.0);
+    outer += count[0] + count[2];
+  }
+  CHECK(outer > 0);  // the outer directions are drawn (each of 20 outer strata picks one with probability ½)
+  // Without jitter: the sub-bin centres.
   s.frequency_jitter = false;
   const WaveField centred = make_wave_field(s, 40.0, 0.0, g, rho);
-  for (int i = 0; i < 10; ++i) CHECK(centred.components[i * 3].omega == Approx(0.6 + 0.2 * i).epsilon(1e-14));
+  REQUIRE(centred.components.size() == 30);
+  for (int q = 0; q < 30; ++q) CHECK(centred.components[q].omega == Approx(0.5 + width * (q + 0.5)).epsilon(1e-14));
 }
 
-TEST_CASE("phases: the seed's mt19937_64 stream, jitters first, then (frequency, direction) order", "[waves]") {
+TEST_CASE("draws: the seed's mt19937_64 stream - offsets, then each bin's strata, then the phases", "[waves]") {
   WaveSettings s = sea(SpectrumKind::jonswap, 2.0, 7.0);
   s.frequencies = 6;
-  s.directions = 2;
+  s.directions = 2;  // ±45° with equal weights: a stratum is its direction
   s.seed = 42;
   const WaveField a = make_wave_field(s, 30.0, 0.0, g, rho), b = make_wave_field(s, 30.0, 0.0, g, rho);
   REQUIRE(a.components.size() == 12);
   std::mt19937_64 rng(42);  // the standard fixes this generator's sequence, so the draws are portable
   const auto draw = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
   const auto [lo, hi] = frequency_range(s);
-  for (int i = 0; i < 6; ++i) CHECK(a.components[i * 2].omega == Approx(lo + (i + draw()) * (hi - lo) / 6.0).epsilon(1e-14));
+  const double width = (hi - lo) / 12.0;
+  double u = draw();
+  for (int q = 0; q < 12; ++q) {
+    if (q > 0) u = std::fmod(u + 0.5 + 0.5 * draw(), 1.0);
+    CHECK(a.components[q].omega == Approx(lo + (q + u) * width).epsilon(1e-14));
+  }
+  for (int i = 0; i < 6; ++i) {
+    int stratum[2] = {0, 1};
+    std::swap(stratum[1], stratum[static_cast<int>(draw() * 2.0)]);
+    for (int q = 0; q < 2; ++q) {
+      const double v = (stratum[q] + draw()) / 2.0;
+      CHECK(std::atan2(a.components[2 * i + q].sin_dir, a.components[2 * i + q].cos_dir) == Approx(v < 0.5 ? -two_pi / 8.0 : two_pi / 8.0).margin(1e-14));
+    }
+  }
   for (std::size_t n = 0; n < 12; ++n) {
     CHECK(a.components[n].phase == Approx(two_pi * draw()).epsilon(1e-15));
     CHECK(a.components[n].phase == b.components[n].phase);
     CHECK(a.components[n].omega == b.components[n].omega);
     CHECK(a.components[n].amplitude == b.components[n].amplitude);
+    CHECK(a.components[n].cos_dir == b.components[n].cos_dir);
   }
   s.seed = 43;
   const WaveField c = make_wave_field(s, 30.0, 0.0, g, rho);
@@ -388,7 +426,8 @@ TEST_CASE("equal-energy bins hold equal shares of m0, each frequency at its bin'
     m0 += c.amplitude * c.amplitude / 2.0;
   }
   CHECK(m0 == Approx(total).epsilon(1e-9));
-  // A table (piecewise linear S, so a quadratic cumulative) and two directions: equal amplitudes per direction.
+  // A table (piecewise linear S, so a quadratic cumulative) and two directions: 16 sub-bins of equal energy,
+  // each component at its own frequency.
   WaveSettings t;
   t.spectrum = SpectrumKind::table;
   t.table_omega = {0.5, 1.0, 1.5, 3.0};
@@ -399,7 +438,117 @@ TEST_CASE("equal-energy bins hold equal shares of m0, each frequency at its bin'
   const WaveField ft = make_wave_field(t, 50.0, 0.0, g, rho);
   const double table_m0 = 0.25 * 0.6 + 0.25 * 0.9 + 0.75 * 0.3;  // trapezoids
   REQUIRE(ft.components.size() == 16);  // 8 frequencies × 2 directions
-  for (const auto& c : ft.components) CHECK(c.amplitude * c.amplitude / 2.0 == Approx(table_m0 / 16.0).epsilon(1e-9));
+  for (std::size_t q = 0; q < 16; ++q) {
+    CHECK(ft.components[q].amplitude * ft.components[q].amplitude / 2.0 == Approx(table_m0 / 16.0).epsilon(1e-9));
+    if (q > 0) CHECK(ft.components[q].omega > ft.components[q - 1].omega);
+  }
+}
+
+// ---- ergodic records (model.md §8) ----
+
+namespace {
+
+// The thesis' sea (Hs 2 m, Tp 7 s, γ 3.3; 40 frequencies × 10 directions, spreading 24) on its site, 300 m deep.
+WaveSettings thesis_sea(unsigned seed) {
+  WaveSettings s = sea(SpectrumKind::jonswap, 2.0, 7.0);
+  s.frequencies = 40;
+  s.directions = 10;
+  s.spreading_exponent = 24.0;
+  s.seed = seed;
+  return s;
+}
+
+// The smallest spacing of the components' frequencies (rad/s).
+double least_spacing(const WaveField& f) {
+  std::vector<double> w;
+  for (const auto& c : f.components) w.push_back(c.omega);
+  std::sort(w.begin(), w.end());
+  double least = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < w.size(); ++i) least = std::min(least, w[i] - w[i - 1]);
+  return least;
+}
+
+}  // namespace
+
+TEST_CASE("a 40 x 10 JONSWAP sea holds its Hs and linear theory's sigma(u) at a fixed point for every seed", "[waves]") {
+  // The issue-17 defect: directions sharing their bin's frequency gave realised Hs 1.53–2.52 m and σ(u) −38 %
+  // to +31 % over these seeds. The references are written here: JONSWAP's shape scaled to Hs²/16 by Simpson,
+  // and the horizontal velocity variance ∫ S(ω) (ω cosh k(z+h) / sinh kh)² dω with its own dispersion solve.
+  const double hs = 2.0, wp = two_pi / 7.0, h = 300.0, z = -20.0, duration = 3600.0, dt = 0.5;
+  const auto shape = [&](double w) {
+    const double s = w <= wp ? 0.07 : 0.09, d = (w - wp) / (s * wp);
+    return std::pow(w, -5.0) * std::exp(-1.25 * std::pow(wp / w, 4.0)) * std::pow(3.3, std::exp(-0.5 * d * d));
+  };
+  // Below 0.2 rad/s the shape is e^{−1.25·4.5⁴} ≈ 0; above 20 its ω⁻⁵ tail holds 1e-6 of m0.
+  const double scale = hs * hs / 16.0 / (simpson(shape, 0.2, wp, 20000) + simpson(shape, wp, 20.0, 40000));
+  // At 20 m the velocity's e^{2kz} is below 1e-15 beyond 4 rad/s (and cosh kh does not overflow there).
+  const auto velocity = [&](double w) {
+    const double k = hydrobem::test::wavenumber_newton(w, h, g), f = w * std::cosh(k * (z + h)) / std::sinh(k * h);
+    return scale * shape(w) * f * f;
+  };
+  const double sigma_h = std::sqrt(simpson(velocity, 0.2, wp, 20000) + simpson(velocity, wp, 4.0, 20000));
+  // Along the mean direction: ∫ cos² D / ∫ D = (n + 1)/(n + 2) for D ∝ cos^n.
+  const double sigma_u = sigma_h * std::sqrt(25.0 / 26.0);
+  CHECK(sigma_u == Approx(0.0748).epsilon(0.002));  // studies/thesis-reproduction's deep-water quadrature
+
+  double hs_lo = 1e9, hs_hi = 0.0, u_lo = 1e9, u_hi = 0.0;
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const WaveField f = make_wave_field(thesis_sea(seed), h, 0.0, g, rho);
+    REQUIRE(f.components.size() == 400);
+    // No two frequencies equal, and every pair beats within the hour.
+    CHECK(least_spacing(f) >= two_pi / duration);
+    CHECK(record_note(f, duration).empty());
+    double se = 0.0, se2 = 0.0, su = 0.0, su2 = 0.0, sv = 0.0, sv2 = 0.0;
+    const int n = static_cast<int>(duration / dt);
+    for (int i = 0; i < n; ++i) {
+      const WaveKinematics k = wave_kinematics(f, 0.0, 0.0, z, i * dt);  // η at (0, 0), velocities at the hub
+      se += k.elevation, se2 += k.elevation * k.elevation, su += k.u, su2 += k.u * k.u, sv += k.v, sv2 += k.v * k.v;
+    }
+    const auto var = [n](double s1, double s2) { return s2 / n - (s1 / n) * (s1 / n); };
+    const double realised = 4.0 * std::sqrt(var(se, se2)), speed = std::sqrt(var(su, su2) + var(sv, sv2)), along = std::sqrt(var(su, su2));
+    INFO("seed " << seed << ": Hs " << realised << " m, sigma horizontal " << speed << " (" << sigma_h << "), along "
+                 << along << " (" << sigma_u << ") m/s");
+    CHECK(realised == Approx(hs).epsilon(0.03));
+    CHECK(speed == Approx(sigma_h).epsilon(0.05));
+    CHECK(along == Approx(sigma_u).epsilon(0.05));
+    hs_lo = std::min(hs_lo, realised), hs_hi = std::max(hs_hi, realised);
+    u_lo = std::min(u_lo, along / sigma_u), u_hi = std::max(u_hi, along / sigma_u);
+  }
+  WARN("seeds 1-20: realised Hs " << hs_lo << " to " << hs_hi << " m; sigma(u) " << u_lo << " to " << u_hi << " of linear theory's "
+                                  << sigma_u << " m/s");
+}
+
+TEST_CASE("record_note: silent where every pair of components beats within the record, a note where not", "[waves]") {
+  // 40 × 10 components over [0.5, 4] ω_p: sub-bins of Δω = 3.5 ω_p/400, neighbours at least Δω/2 apart, so
+  // every record of 4π/Δω (1600 s) or longer resolves them all, whatever the seed and the spacing.
+  const double sub_bin = 3.5 * two_pi / 7.0 / 400.0, long_enough = 1.001 * 2.0 * two_pi / sub_bin;
+  for (unsigned seed = 1; seed <= 20; ++seed)
+    for (const auto spacing : {FrequencySpacing::uniform, FrequencySpacing::equal_energy}) {
+      WaveSettings s = thesis_sea(seed);
+      s.spacing = spacing;
+      const WaveField f = make_wave_field(s, 300.0, 0.0, g, rho);
+      INFO("seed " << seed << (spacing == FrequencySpacing::uniform ? ", uniform" : ", equal energy"));
+      if (spacing == FrequencySpacing::uniform) CHECK(least_spacing(f) >= 0.5 * sub_bin * (1.0 - 1e-12));
+      else CHECK(least_spacing(f) > 0.0);
+      if (spacing == FrequencySpacing::uniform) CHECK(record_note(f, long_enough).empty());
+    }
+  // 600 s would need 2π/600 = 0.0105 rad/s between neighbours: 400 components cannot have it in 3.14 rad/s.
+  const WaveField f = make_wave_field(thesis_sea(1), 300.0, 0.0, g, rho);
+  const std::string note = record_note(f, 600.0);
+  CHECK_THAT(note, Contains("two components are 0.00") && Contains("longer than this 600 s record") && Contains("depend on the phases") &&
+                       Contains("(400 components)") && Contains("model.md"));
+  // Without jitter the sub-bin centres are evenly spaced: 40 long-crested ones 3.5 ω_p/40 apart repeat after
+  // 2π/Δω = 80 s.
+  WaveSettings centred = sea(SpectrumKind::jonswap, 2.0, 7.0);
+  centred.frequency_jitter = false;
+  const WaveField even = make_wave_field(centred, 300.0, 0.0, g, rho);
+  CHECK_THAT(record_note(even, 3600.0), Contains("evenly spaced 0.0785 rad/s") && Contains("repeats every 80 s") && Contains("frequency_jitter"));
+  CHECK_THAT(record_note(even, 60.0), Contains("take 80 s to beat once"));
+  CHECK(record_note(even, 80.0 * 0.999).find("repeats") == std::string::npos);
+  // One component (a regular wave) or none: nothing to beat.
+  CHECK(record_note(make_wave_field(sea(SpectrumKind::regular, 1.0, 8.0), 30.0, 0.0, g, rho), 1e6).empty());
+  CHECK(record_note(make_wave_field(sea(SpectrumKind::regular, 1.0, 8.0), 30.0, 0.0, g, rho), 1.0).empty());
+  CHECK(record_note(make_wave_field(sea(SpectrumKind::jonswap, 0.0, 7.0), 30.0, 0.0, g, rho), 600.0).empty());
 }
 
 // ---- settings ----
@@ -501,7 +650,7 @@ TEST_CASE("a 3 h JONSWAP record realises its Hs and Tp", "[waves]") {
   // The default range [0.5, 4] ω_p leaves out the PM tail above 4 ω_p, 1 − e^{−1.25/4⁴} = 0.49 % of m0 (0.32 %
   // with the peak enhancement). At the bin centres the midpoint rule over 200 bins adds far less: within
   // 1 %. Jittered, S at a random point of each bin makes Σ A²/2 a Monte Carlo estimate of ∫S dω, which
-  // scatters by 0.6 % about it over seeds (worst 1.5 % in 200; −1.3 % for seed 1): within 2 %.
+  // scatters by 0.5 % about it over seeds (worst 2.0 % of Hs²/16 in 200; −0.25 % for seed 1): within 2 %.
   const auto m0_of = [](const WaveField& w) {
     double m0 = 0.0;
     for (const auto& c : w.components) m0 += c.amplitude * c.amplitude / 2.0;
@@ -517,8 +666,8 @@ TEST_CASE("a 3 h JONSWAP record realises its Hs and Tp", "[waves]") {
   for (int i = 0; i < 43200; ++i) eta.push_back(wave_kinematics(f, 0.0, 0.0, 0.0, i * dt).elevation);
   const RealisedSeaState r = realised_sea_state(eta, dt);
   // The record's variance departs from Σ A²/2 only through cross terms ~1/(Δω T) with Δω = 0.016 rad/s and
-  // T = 3 h (below 1 %), so 4√m0 is Hs within 2 % (−0.3 % ± 0.25 % over seeds 1–40).
+  // T = 3 h (below 1 %), so 4√m0 is Hs within 2 % (−0.17 % ± 0.26 % over seeds 1–40).
   CHECK(r.hs == Approx(2.0).epsilon(0.02));
-  // The band-averaged peak's period scatters by 2 % about Tp over seeds (worst 3.8 % in 40): within 5 %.
+  // The band-averaged peak's period scatters by 1.6 % about Tp over seeds (worst 4.0 % in 40): within 5 %.
   CHECK(r.tp == Approx(7.0).epsilon(0.05));
 }

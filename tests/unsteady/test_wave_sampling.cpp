@@ -229,7 +229,7 @@ TEST_CASE("with body motion the grid moves with the rotor and still matches the 
   }
   INFO("worst velocity difference " << worst << " m/s against a largest velocity of " << scale << " m/s");
   CHECK(scale > 0.1);
-  CHECK(worst < 1.5e-3 * scale);  // the grid's RMS budget is 1e-3 of the standard deviation; 9.6e-4 of the peak seen
+  CHECK(worst < 1.5e-3 * scale);  // the grid's RMS budget is 1e-3 of the standard deviation; 1.4e-3 of the peak seen
 }
 
 TEST_CASE("at a grid point and a coarse time the grid holds the direct sum (its row recurrences are exact)", "[unsteady][waves]") {

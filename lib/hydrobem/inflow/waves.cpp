@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <numeric>
 #include <random>
 #include <stdexcept>
 
@@ -73,7 +75,7 @@ double group_velocity(double k, double depth, double g) {
   return g * (t.tanh_kh + t.kh_sech2) / (2.0 * std::sqrt(g * k * t.tanh_kh));
 }
 
-// The bins a spectrum is discretised into (model.md §8): N + 1 edges and each bin's frequency before any
+// The n bins a spectrum is discretised into (model.md §8): n + 1 edges and each bin's frequency before any
 // jitter. Uniform: equal widths, the bin centres. Equal energy: equal shares of ∫S dω over the range, each
 // frequency at its bin's energy median (half the bin's energy on either side).
 struct Bins {
@@ -81,9 +83,11 @@ struct Bins {
   double energy = 0.0;  // ∫S dω of each bin (equal energy)
 };
 
-Bins frequency_bins(const WaveSettings& s) {
+// One component per sub-bin: N_freq bins of N_dir sub-bins each (make_wave_field).
+int sub_bins(const WaveSettings& s) { return std::max(s.frequencies, 1) * std::max(s.directions, 1); }
+
+Bins frequency_bins(const WaveSettings& s, int n) {
   const auto [lo, hi] = frequency_range(s);
-  const int n = std::max(s.frequencies, 1);
   Bins b;
   if (s.spacing == FrequencySpacing::uniform) {
     for (int i = 0; i <= n; ++i) b.edge.push_back(i == n ? hi : lo + (hi - lo) * i / n);
@@ -282,7 +286,7 @@ std::vector<Problem> wave_problems(const WaveSettings& s, double water_depth, do
     double top = two_pi / s.period;
     Spreading d{{s.direction}, {1.0}};  // a regular wave has its one direction
     if (!regular) {
-      const Bins bins = frequency_bins(s);
+      const Bins bins = frequency_bins(s, sub_bins(s));
       top = s.frequency_jitter ? bins.edge.back() : bins.omega.back();
       d = spreading(s);
     }
@@ -313,15 +317,15 @@ WaveField make_wave_field(const WaveSettings& s, double water_depth, double curr
   f.gravity = gravity;
   f.density = density;
   if (s.spectrum != SpectrumKind::table && s.height == 0.0) return f;
-  // k once per frequency without Doppler, per direction with it (u along the wave: U cos β).
-  const auto component = [&](double amplitude, double omega, double beta, double phase, double k_still) {
+  // Without Doppler k follows from ω alone; with it from ω and U cos β (u along the wave).
+  const auto component = [&](double amplitude, double omega, double beta, double phase) {
     WaveComponent c;
     c.amplitude = amplitude;
     c.omega = omega;
     c.cos_dir = std::cos(beta);
     c.sin_dir = std::sin(beta);
     c.phase = phase;
-    c.k = k_still;
+    c.k = wavenumber(omega, water_depth, gravity);
     c.sigma = omega;
     if (s.doppler && current_speed != 0.0) {
       const double u = current_speed * c.cos_dir;
@@ -333,31 +337,85 @@ WaveField make_wave_field(const WaveSettings& s, double water_depth, double curr
     return c;
   };
   if (s.spectrum == SpectrumKind::regular) {
-    const double w = two_pi / s.period;
-    f.components.push_back(component(0.5 * s.height, w, s.direction, 0.0, wavenumber(w, water_depth, gravity)));
+    f.components.push_back(component(0.5 * s.height, two_pi / s.period, s.direction, 0.0));
     return f;
   }
-  const Bins bins = frequency_bins(s);
+  // model.md §8: no two components share a frequency, or at a fixed point the directions of a bin add into
+  // one sinusoid of random amplitude and the record's variance depends on the phases (40 × 10 components
+  // gave Hs 1.5–2.5 m for 2 m over an hour, seeds 1–20). So each component has a sub-bin of its own and
+  // stands for the whole density there, a bin's components sampling D(β) between them: one component per
+  // direction at weight w_j instead would put 92 % of a bin into 2 of its 10 sub-bins (cos^24), and that
+  // lumpy point spectrum echoes at the bins' period 2π/Δω.
+  const Bins bins = frequency_bins(s, sub_bins(s));
   const Spreading d = spreading(s);
   const std::size_t n = bins.omega.size(), m = d.direction.size();
-  // Draws in a fixed order, portable across standard libraries: the N_freq jitters (when on), then the
-  // phases frequency by frequency, direction by direction. A draw is a 53-bit fraction in [0, 1).
-  std::mt19937_64 rng(s.seed);
+  std::mt19937_64 rng(s.seed);  // draws in a fixed order, portable across standard libraries (waves.hpp)
   const auto draw = [&] { return static_cast<double>(rng() >> 11) * 0x1p-53; };
   std::vector<double> omega = bins.omega;
-  if (s.frequency_jitter)
-    for (std::size_t i = 0; i < n; ++i) omega[i] = bins.edge[i] + draw() * (bins.edge[i + 1] - bins.edge[i]);
-  f.components.reserve(n * m);
-  for (std::size_t i = 0; i < n; ++i) {
-    // m0 of the bin: S at its frequency times its width (uniform), or its share (equal energy).
+  if (s.frequency_jitter) {
+    // Each offset uniform in its sub-bin (a guard band instead would leave an echo at 2π/Δω_sub), each step
+    // at least half a sub-bin: neighbours stay ≥ Δω_sub/2 apart, so a record of 4π/Δω_sub or longer
+    // resolves every pair (record_note).
+    constexpr double least_step = 0.5;
+    double u = draw();
+    for (std::size_t q = 0; q < n; ++q) {
+      if (q > 0) {
+        u += least_step + (1.0 - least_step) * draw();
+        u -= std::floor(u);
+      }
+      omega[q] = bins.edge[q] + u * (bins.edge[q + 1] - bins.edge[q]);
+    }
+  }
+  std::vector<double> beta(n, s.direction);
+  if (m > 1) {
+    std::vector<double> cumulative(m + 1, 0.0);
+    for (std::size_t j = 0; j < m; ++j) cumulative[j + 1] = cumulative[j] + d.weight[j];
+    std::vector<std::size_t> stratum(m);
+    for (std::size_t i = 0; i * m < n; ++i) {
+      std::iota(stratum.begin(), stratum.end(), std::size_t{0});
+      for (std::size_t j = m - 1; j > 0; --j) std::swap(stratum[j], stratum[static_cast<std::size_t>(draw() * static_cast<double>(j + 1))]);
+      for (std::size_t q = 0; q < m; ++q) {
+        const double v = (static_cast<double>(stratum[q]) + draw()) / static_cast<double>(m) * cumulative[m];
+        std::size_t j = 0;
+        while (j + 1 < m && cumulative[j + 1] <= v) ++j;  // skips directions of zero weight
+        beta[i * m + q] = d.direction[j];
+      }
+    }
+  }
+  f.components.reserve(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    // m0 of the sub-bin: S at its frequency times its width (uniform), or its share (equal energy).
     const double energy = s.spacing == FrequencySpacing::equal_energy
                               ? bins.energy
-                              : spectral_density(s, omega[i]) * (bins.edge[i + 1] - bins.edge[i]);
-    const double k = wavenumber(omega[i], water_depth, gravity);
-    for (std::size_t j = 0; j < m; ++j)
-      f.components.push_back(component(std::sqrt(2.0 * energy * d.weight[j]), omega[i], d.direction[j], two_pi * draw(), k));
+                              : spectral_density(s, omega[q]) * (bins.edge[q + 1] - bins.edge[q]);
+    f.components.push_back(component(std::sqrt(2.0 * energy), omega[q], beta[q], 0.0));
   }
+  for (WaveComponent& c : f.components) c.phase = two_pi * draw();
   return f;
+}
+
+std::string record_note(const WaveField& f, double duration) {
+  std::vector<double> w;
+  for (const WaveComponent& c : f.components) w.push_back(c.omega);
+  if (w.size() < 2) return {};
+  std::sort(w.begin(), w.end());
+  double least = w[1] - w[0], most = least;
+  for (std::size_t i = 2; i < w.size(); ++i) least = std::min(least, w[i] - w[i - 1]), most = std::max(most, w[i] - w[i - 1]);
+  const auto three = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.3g", v);
+    return std::string(b);
+  };
+  // Evenly spaced (to round-off): the envelope comes back after 2π/Δω.
+  if (least > 0.0 && most - least <= 1e-9 * most && two_pi / least < duration)
+    return "the frequencies are evenly spaced " + three(least) + " rad/s apart (frequency_jitter off), so the record repeats every " +
+           three(two_pi / least) + " s, within its " + three(duration) + " s (model.md §8); turn frequency_jitter on";
+  if (least * duration >= two_pi) return {};
+  const std::string why = least > 0.0 ? "two components are " + three(least) + " rad/s apart: they take " + three(two_pi / least) +
+                                            " s to beat once, longer than this " + three(duration) + " s record,"
+                                      : "two components share a frequency,";
+  return why + " so its statistics at a point depend on the phases (model.md §8); record for longer, or use fewer frequencies or " +
+         "directions (" + std::to_string(f.components.size()) + " components)";
 }
 
 DepthFactors depth_factors(double k, double z, double depth) {

@@ -33,8 +33,8 @@ struct WaveSettings {
   // rad/s; default [0.5 ω_p, 4 ω_p] for JONSWAP/PM (m0 lost < 0.5 %), the table's own range for a table.
   std::optional<std::array<double, 2>> frequency_range;
   FrequencySpacing spacing = FrequencySpacing::uniform;
-  // Each frequency drawn uniformly inside its bin (from `seed`) instead of at the bin centre, so that a
-  // uniform spacing Δω does not make the record repeat after 2π/Δω.
+  // Each component's frequency drawn inside its sub-bin (from `seed`, see make_wave_field) instead of at the
+  // sub-bin's centre (or energy median), so that an even spacing Δω does not make the record repeat after 2π/Δω.
   bool frequency_jitter = true;
   unsigned seed = 1;
   bool doppler = false;  // (ω − k·U)² = g k tanh(kh) with the current U along +x
@@ -90,14 +90,27 @@ std::optional<double> wavenumber_doppler(double omega, double depth, double g, d
 // the discretisation can use (the top of the range when jittered) must not be blocked in any direction.
 std::vector<Problem> wave_problems(const WaveSettings& s, double water_depth, double current_speed);
 
-// The components (valid settings): N_freq × N_dir, frequency-major (index i·N_dir + j), with
-// A_ij = √(2 S(ω_i) Δω_i w_j) for uniform bins (S at the component's own ω_i, jittered or the bin centre) and
-// √(2 m0_bin w_j) for equal-energy bins (ω_i at the bin's energy median unless jittered); a regular wave:
-// one, A = H/2, ε = 0. Random phases ε from `seed` (the same components for the same settings everywhere):
-// std::mt19937_64(seed), each draw 2⁻⁵³·(draw >> 11), the N_freq jitters first (when on), then the phases in
+// The components (valid settings), each at its own frequency so that a fixed point's record is ergodic
+// (model.md §8): the N_freq bins are split into N_dir sub-bins each (uniform: equal widths; equal energy:
+// equal shares of m0), one component per sub-bin in increasing frequency (index i·N_dir + q). A component
+// stands for its sub-bin's whole density, A = √(2 S(ω) Δω_sub) (S at its own ω) or √(2 m0/(N_freq N_dir)),
+// and takes one of spreading()'s directions: bin i's sub-bins take the N_dir strata of the directions'
+// cumulative weight in a random order, each the direction at a uniform point of its stratum (a bin holds
+// D(β) to 1/N_dir; long-crested: β0). Jittered, sub-bin q's frequency lies at the fraction u_q of its width,
+// u_0 uniform and u_q = frac(u_{q−1} + ½ + ½ r_q) (each uniform, neighbours at least half a sub-bin apart);
+// else at its centre (uniform) or energy median. A regular wave: one, A = H/2, ε = 0. Draws (the same
+// components for the same settings everywhere): std::mt19937_64(seed), each 2⁻⁵³·(draw >> 11); u_0 and
+// r_1 … r_{N−1} when jittered, then bin by bin for N_dir > 1 the strata's order (Fisher–Yates: entry
+// j = N_dir−1 … 1 swapped with entry ⌊draw·(j+1)⌋) and one draw per sub-bin, then the phases ε = 2π·draw in
 // component order. Zero height (JONSWAP, PM, regular) gives no components; a table ignores height.
 // Throws std::invalid_argument when Doppler meets a blocked component (wave_problems reports it first).
 WaveField make_wave_field(const WaveSettings& s, double water_depth, double current_speed, double gravity, double density);
+
+// Whether a fixed point's record of `duration` s holds the sea state (model.md §8): empty when it does, else a
+// note saying why not. Two components closer than 2π/duration do not go through one beat within the record,
+// so they act as one of random amplitude and the record's variance depends on the phases; evenly spaced
+// frequencies (frequency_jitter off) repeat after 2π/Δω.
+std::string record_note(const WaveField& f, double duration);
 
 // ---- kinematics ----
 
