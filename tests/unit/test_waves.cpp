@@ -519,19 +519,21 @@ TEST_CASE("a 40 x 10 JONSWAP sea holds its Hs and linear theory's sigma(u) at a 
 }
 
 TEST_CASE("record_note: silent where every pair of components beats within the record, a note where not", "[waves]") {
-  // 40 × 10 components over [0.5, 4] ω_p: sub-bins of Δω = 3.5 ω_p/400, neighbours at least Δω/2 apart, so
-  // every record of 4π/Δω (1600 s) or longer resolves them all, whatever the seed and the spacing.
+  // 40 × 10 components over [0.5, 4] ω_p: uniform sub-bins of Δω = 3.5 ω_p/400, neighbours at least Δω/2
+  // apart, so every record of 4π/Δω (1600 s) or longer resolves them all, whatever the seed. Equal-energy
+  // sub-bins are far narrower at the peak (m0/400 each): distinct frequencies, but not an hour's resolution.
   const double sub_bin = 3.5 * two_pi / 7.0 / 400.0, long_enough = 1.001 * 2.0 * two_pi / sub_bin;
-  for (unsigned seed = 1; seed <= 20; ++seed)
-    for (const auto spacing : {FrequencySpacing::uniform, FrequencySpacing::equal_energy}) {
-      WaveSettings s = thesis_sea(seed);
-      s.spacing = spacing;
-      const WaveField f = make_wave_field(s, 300.0, 0.0, g, rho);
-      INFO("seed " << seed << (spacing == FrequencySpacing::uniform ? ", uniform" : ", equal energy"));
-      if (spacing == FrequencySpacing::uniform) CHECK(least_spacing(f) >= 0.5 * sub_bin * (1.0 - 1e-12));
-      else CHECK(least_spacing(f) > 0.0);
-      if (spacing == FrequencySpacing::uniform) CHECK(record_note(f, long_enough).empty());
-    }
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    INFO("seed " << seed);
+    const WaveField f = make_wave_field(thesis_sea(seed), 300.0, 0.0, g, rho);
+    CHECK(least_spacing(f) >= 0.5 * sub_bin * (1.0 - 1e-12));
+    CHECK(record_note(f, long_enough).empty());
+    WaveSettings s = thesis_sea(seed);
+    s.spacing = FrequencySpacing::equal_energy;
+    const WaveField e = make_wave_field(s, 300.0, 0.0, g, rho);
+    CHECK(least_spacing(e) > 0.0);
+    CHECK_THAT(record_note(e, 3600.0), Contains("longer than this 3.6e+03 s record"));
+  }
   // 600 s would need 2π/600 = 0.0105 rad/s between neighbours: 400 components cannot have it in 3.14 rad/s.
   const WaveField f = make_wave_field(thesis_sea(1), 300.0, 0.0, g, rho);
   const std::string note = record_note(f, 600.0);
