@@ -1,6 +1,7 @@
 // hydrobem simulate: the unsteady BEM with Øye's dynamic wake on a body-fixed disc mesh (model.md §7),
 // time series streamed as CSV, a JSON summary of statistics and step responses.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/simulation_case.hpp"
 #include "hydrobem/unsteady/run.hpp"
+#include "hydrobem/unsteady/wave_sampling.hpp"
 
 namespace hydrobem::cli {
 
@@ -100,8 +102,23 @@ std::string summary_json(const SimulationCase& c, const SimulationSummary& s) {
   return j.dump(2) + "\n";
 }
 
+int run_case(const SimulateArgs& a);
+
+// A physics limit met during the run names the case file and the key to change (exit code 2); the
+// outputs are discarded as for any failure.
 int run(const SimulateArgs& a) {
+  try {
+    return run_case(a);
+  } catch (const ModelLimit& e) {
+    throw InputError(a.case_file, e.where(), e.what());
+  }
+}
+
+int run_case(const SimulateArgs& a) {
   const SimulationCase c = io::read_simulation_case(a.case_file);  // every problem before any step
+  if (c.waves)  // a record too short for its components to hold its sea state (model.md §8)
+    if (const std::string note = record_note(case_wave_field(c), c.time.duration); !note.empty())
+      std::fprintf(stderr, "hydrobem simulate: warning: %s\n", note.c_str());
   set_threads(a.threads);
   io::OutputFile series(a.output);
   std::optional<io::OutputFile> summary;

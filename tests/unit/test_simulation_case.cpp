@@ -952,6 +952,10 @@ TEST_CASE("simulation case: the values of a sound waves block, at their pointers
     const auto [path, o] = load("waves-period-zero", with_waves({{"spectrum", "regular"}, {"height_m", 1}, {"period_s", 0}}));
     CHECK_PROBLEM(path, o, "/waves/period_s", "(got 0)");
   }
+  SECTION("a peak period of 5e-324 s (issue 18: was an internal error at the first step)") {
+    const auto [path, o] = load("waves-tp-tiny", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 5e-324}}));
+    CHECK_PROBLEM(path, o, "/waves/tp_s", "must lie within [0.1, 100] (got 4.940656458e-324)");
+  }
   SECTION("gamma below 1") {
     const auto [path, o] = load("waves-gamma", with_waves({{"spectrum", "jonswap"}, {"hs_m", 2}, {"tp_s", 7}, {"gamma", 0.5}}));
     CHECK_PROBLEM(path, o, "/waves/gamma", "(got 0.5)");

@@ -574,7 +574,7 @@ TEST_CASE("wave_problems names each bad field and passes good settings", "[waves
   const auto p = wave_problems(s, deep, 0.0);
   CHECK(wheres(p) == std::vector<std::string>{"hs_m", "tp_s", "gamma", "directions", "spreading_exponent", "frequencies", "frequency_range_rad_s"});
   CHECK(p[0].message == "must lie within [0, 30] (got 31)");
-  CHECK(p[1].message == "must lie within (0, 100] (got 0)");
+  CHECK(p[1].message == "must lie within [0.1, 100] (got 0)");
   CHECK(p[2].message == "must lie within [1, 20] (got 0.5)");
 
   const auto regular = wave_problems(sea(SpectrumKind::regular, -1.0, 120.0), deep, 0.0);

@@ -22,8 +22,10 @@ inline double axial_induction(double k, double F, const BemOptions& o) {
       return (g1 - std::sqrt(g2)) / g3;
     }
     case HighInduction::spera: {  // Spera with a_c (seed thesis eq. 13)
-      const double a = k / (1.0 + k), ac = o.spera_ac;
-      if (a <= ac) return a;
+      // k/(1 + k) > a_c exactly when k > a_c/(1 − a_c); below that, and for k < −1 (where k/(1 + k) > 1 but
+      // the root below is complex), the momentum branch as Buhl's.
+      const double ac = o.spera_ac;
+      if (k <= ac / (1.0 - ac)) return k / (1.0 + k);
       const double b = 2.0 * k + 1.0 - 2.0 * ac;
       return (b - std::sqrt(b * b - 4.0 * k * (k - ac * ac))) / (2.0 * k);
     }

@@ -29,6 +29,17 @@ class InputError : public std::runtime_error {
   std::vector<Problem> problems_;
 };
 
+// A valid input the model cannot follow (a physics limit met during a run, e.g. a free rotor too light for
+// its time step): `where` is the input's pointer to change. The CLI names its file and exits with code 2.
+class ModelLimit : public std::runtime_error {
+ public:
+  ModelLimit(std::string where, const std::string& message) : std::runtime_error(message), where_(std::move(where)) {}
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string where_;
+};
+
 // Collects problems while parsing or validating; throws once at the end.
 class Problems {
  public:

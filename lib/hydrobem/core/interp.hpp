@@ -1,6 +1,7 @@
 #pragma once
 // Piecewise-linear lookup helpers shared by polars, geometry and (later) inflow profiles.
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <span>
 
@@ -16,6 +17,7 @@ inline Segment locate(std::span<const double> xs, double x) {
   const std::size_t n = xs.size();
   if (n < 2 || x <= xs.front()) return {0, 0.0};
   if (x >= xs.back()) return {n - 2, 1.0};
+  if (std::isnan(x)) return {0, x};  // NaN in, NaN out, never a segment past the table's end
   const auto it = std::upper_bound(xs.begin(), xs.end(), x);
   const std::size_t i = static_cast<std::size_t>(it - xs.begin()) - 1;
   return {i, (x - xs[i]) / (xs[i + 1] - xs[i])};

@@ -257,7 +257,8 @@ std::vector<Problem> wave_problems(const WaveSettings& s, double water_depth, do
   }
   if (!table) {  // a table carries its own height and period
     add_problem(out, regular ? "height_m" : "hs_m", s.height, 0.0, 30.0);
-    add_problem(out, regular ? "period_s" : "tp_s", s.period, 0.0, 100.0, true);
+    // Below 0.1 s a "wave" is a capillary ripple (and ω = 2π/T overflows as T → 0): no gravity wave.
+    add_problem(out, regular ? "period_s" : "tp_s", s.period, 0.1, 100.0);
   }
   if (s.spectrum == SpectrumKind::jonswap) add_problem(out, "gamma", s.gamma, 1.0, 20.0);
   add_problem(out, "directions", s.directions, 1, 360);

@@ -464,6 +464,11 @@ SimulationCase read_simulation_case(const std::string& path) {
   if (const auto s = read_schedule(root, yaw_channel, false)) c.yaw = *s;
   if (blade) c.tilt = Schedule::constant(blade->blade.tilt);
   if (const auto s = read_schedule(root, tilt_channel, false)) c.tilt = *s;
+  // The blade file's shaft tilt (within 90°) is the default of the case's, whose rule (|tilt| <= 89°: flow
+  // through the disc, model.md §6) it must keep too.
+  else if (blade && !(std::fabs(blade->blade.tilt) <= 89.0 * deg * (1.0 + 1e-15)))
+    p.add("/tilt_deg", "is required when the blade file's tilt_deg (" + message_number(blade->blade.tilt / deg) +
+                           ") lies beyond the case's limit of 89 degrees: give tilt_deg within [-89, 89]");
 
   if (const json* m = root.member("body_motion", false)) c.body_motion = read_body_motion(*m, dir, p);
   if (const json* s = root.member("summary", false)) read_summary(*s, duration, c, p);

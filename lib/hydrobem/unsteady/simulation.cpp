@@ -8,6 +8,7 @@
 #include "hydrobem/bem/integrate.hpp"
 #include "hydrobem/bem/off_axis.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
 #include "hydrobem/core/vec3.hpp"
 #include "hydrobem/unsteady/oye_filter.hpp"
 
@@ -243,6 +244,31 @@ void quasi_steady_induction(const BladeSection& s, const LossGeometry& loss, Loc
 
 namespace {
 
+// A free rotor whose speed changes by more than half in one step is not resolved by it (model.md §7 item 8):
+// its inertia is too small for Δt against the torque's slope. Refused, not integrated into a runaway.
+void check_rotor_step(const SimulationCase& c, const Inputs& next, double omega, double omega_next, double slope) {
+  const double scale = std::max(std::fabs(omega), 0.1 * std::max(next.speed, 0.1) / c.rotor.disc_radius());
+  if (std::isfinite(omega_next) && std::fabs(omega_next - omega) <= 0.5 * scale) return;
+  const double tau = std::fabs(slope) > 0.0 ? c.rotor_dof->inertia / std::fabs(slope) : std::nan("");
+  throw ModelLimit("/rotor/inertia_kgm2",
+                   "the free rotor's speed changes from " + message_number(omega * 60.0 / (2.0 * pi)) + " to " +
+                       message_number(omega_next * 60.0 / (2.0 * pi)) + " rpm in the step to t = " + message_number(next.time) +
+                       " s: an inertia of " + message_number(c.rotor_dof->inertia) + " kg m^2 is too light for time/step_s = " +
+                       message_number(c.time.step) + " s (the rotor's time constant I/|dQ/dOmega| is " + message_number(tau) +
+                       " s); give a larger inertia or a step below that time constant");
+}
+
+// Spera's momentum relation is linear in a (model.md §3): in still water (current small against the induced
+// velocity) it carries no mass flux, and the dynamic wake grows without bound. Buhl's (C_T ∝ a²) has that limit.
+void check_induction(const SimulationCase& c, const State& s) {
+  constexpr double abar_max = 2.0;  // C_T = 4(a_c² + 0.6 a) ≈ 5 there: far beyond Glauert's data
+  if (c.options.high_induction != HighInduction::spera || !(std::fabs(s.mean_axial_induction) > abar_max)) return;
+  throw ModelLimit("/high_induction", "at t = " + message_number(s.time) + " s the mean axial induction is " +
+                                          message_number(s.mean_axial_induction) +
+                                          " (the current is small against the induced velocity): Spera's correction has no still-water "
+                                          "limit; use \"buhl\" or \"none\", whose momentum relations hold there");
+}
+
 // One pass over the mesh's columns (in parallel; each node's update depends on that node alone, so the
 // result is the same for any thread count): the inflow at `in` where it changed, then per column
 // `update = column()` and `update(i, m, v0, speed)` per node from the root out (false: a solve did not
@@ -341,6 +367,7 @@ void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, con
 Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
   // The blades' loads in the mesh update's own team: one parallel region per step.
   advance_then(p, now, now_out, next, s, ws, [&](double abar) { blade_team(p, next, s, ws, abar); });
+  check_induction(*p.sim, s);
   return collect(p, next, s, ws);
 }
 
@@ -360,6 +387,7 @@ void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out
     const double q = now_out[Channel::torque], d = 1e-6 * std::max(std::fabs(s.omega), 1e-3);
     const double slope = (shaft_torque(p, now, s, s.omega + d, ws) - q) / d - dof.generator.slope_at(s.omega);
     omega = s.omega + dt * (q - dof.generator.torque_at(s.omega)) / (dof.inertia - dt * std::min(slope, 0.0));
+    check_rotor_step(c, next, s.omega, omega, slope);
   }
   s.psi = std::remainder(s.psi + 0.5 * (s.omega + omega) * dt, 2.0 * pi);
   s.omega = omega;

@@ -243,11 +243,16 @@ double catmull_rom_error(double kappa) {
   return worst;
 }
 
+WaveField case_wave_field(const SimulationCase& c) {
+  if (!c.waves) return {};
+  const double depth = c.env.site.water_depth.value_or(std::numeric_limits<double>::infinity());
+  return make_wave_field(*c.waves, depth, c.current_speed.at(0.0), c.env.fluid.gravity, c.env.fluid.density);
+}
+
 WaveSampler make_wave_sampler(const SimulationCase& c, const std::vector<double>& node_y, const std::vector<double>& node_z) {
   WaveSampler s;
   if (!c.waves) return s;
-  const double depth = c.env.site.water_depth.value_or(std::numeric_limits<double>::infinity());
-  s.all = make_wave_field(*c.waves, depth, c.current_speed.at(0.0), c.env.fluid.gravity, c.env.fluid.density);
+  s.all = case_wave_field(c);
   s.sampling = c.waves->sampling;
   if (!s.active()) return s;
   const double hub_depth = c.env.site.hub_depth.value_or(0.0);

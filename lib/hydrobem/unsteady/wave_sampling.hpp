@@ -67,6 +67,9 @@ struct WaveSampler {
 // rotor-frame y and z (m).
 WaveSampler make_wave_sampler(const SimulationCase& c, const std::vector<double>& node_y, const std::vector<double>& node_z);
 
+// The case's sea as the run builds it (model.md §8), for record_note over the run's duration.
+WaveField case_wave_field(const SimulationCase& c);
+
 // Per run: the coarse levels of the grid, of the mesh nodes (the grid's values interpolated in the plane
 // once per level) and of the hub point (enough levels to reach the grid's next one).
 struct WaveLevels {
