@@ -23,7 +23,7 @@ hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unste
 hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/algorithms.cpp
                hydrobem/optimize/parametrization.cpp hydrobem/optimize/evaluate.cpp hydrobem/optimize/nlopt_adapter.cpp
                hydrobem/optimize/optimize.cpp hydrobem/optimize/transients.cpp DEPS hydrobem::control hydrobem::unsteady NLopt::nlopt)
-hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
+hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/file_access.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
                hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp

@@ -5,6 +5,7 @@
 
 #include "hydrobem/bem/discretisation.hpp"
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
@@ -14,6 +15,10 @@
 namespace hydrobem::cli {
 
 void bad(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
+
+CLI::Validator readable_file(const std::string& what) {
+  return CLI::Validator([what](std::string& path) { return io::unreadable(path, what).value_or(""); }, "FILE");
+}
 
 std::vector<double> parse_list(const std::string& text, const std::string& option) {
   io::ValueList list = io::parse_value_list(text);

@@ -16,6 +16,10 @@ namespace hydrobem::cli {
 // InputError("command line", option, rule): a bad option value (exit code 2).
 [[noreturn]] void bad(const std::string& option, const std::string& rule);
 
+// An input file's check for CLI11: why it cannot be read ("no such polar file 'x'", a name the system
+// refuses), else accepted.
+CLI::Validator readable_file(const std::string& what);
+
 // "start:stop:step" (inclusive), "a,b,c" or one value. InputError names the option and the rule.
 std::vector<double> parse_list(const std::string& text, const std::string& option);
 

@@ -90,7 +90,7 @@ int run(const CurveArgs& a) {
     return OperatingPoint{u, omega, g.pitch[i.p] * deg, g.yaw[i.y] * deg, g.tilt[i.t] * deg};
   };
 
-  io::OutputFile out(a.output);
+  io::OutputFile out(a.output, "-o");
   out.write(writer.header());
   Progress progress("curve", total, a.progress);
   // Rows are solved and formatted in parallel chunk by chunk, and written in grid order: one thread writes

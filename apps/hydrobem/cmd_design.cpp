@@ -8,6 +8,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/blade_file.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_file.hpp"
 #include "hydrobem/io/polar_write.hpp"
@@ -87,7 +88,7 @@ int run(const DesignArgs& a) {
   const auto spec = parse_spec(a.airfoils);
   for (std::size_t i = 0; i < spec.size(); ++i) {
     const SpecEntry& e = spec[i];
-    if (!fs::is_regular_file(e.file)) bad("--airfoils", "no such polar file '" + e.file + "'");
+    if (const auto why = io::unreadable(e.file, "polar file")) bad("--airfoils", *why);
     s.airfoil_r_over_R.push_back(e.r_over_R);
     s.airfoils.push_back(io::read_polar(e.file));  // names the file and line on error
     // Named by the file's stem, made unique: the blade file's names, and those of the blends made from them.
@@ -129,6 +130,7 @@ int run(const DesignArgs& a) {
   // file, so that it stands on its own.
   const fs::path out_dir = a.output == "-" ? fs::current_path() : fs::absolute(fs::path(a.output)).parent_path();
   const fs::path folder = fs::path(a.output).stem().string() + "_airfoils";
+  io::OutputFile out(a.output, "-o");  // a path the system refuses fails before any blend is written
   std::deque<io::OutputFile> blend_files;  // committed with the blade file, after it is complete
   for (std::size_t i = 0; i < bf.blade.airfoils.size(); ++i) {
     const Polar& p = bf.blade.airfoils[i];
@@ -138,13 +140,12 @@ int run(const DesignArgs& a) {
       ref.file = fs::relative(fs::absolute(spec[i].file), out_dir).generic_string();
     } else {
       ref.file = (folder / (ref.name + ".json")).generic_string();
-      if (blend_files.empty()) fs::create_directories(out_dir / folder);
-      blend_files.emplace_back((out_dir / ref.file).string());
+      if (blend_files.empty()) io::create_output_directory(out_dir / folder, "-o");
+      blend_files.emplace_back((out_dir / ref.file).string(), "-o");
       blend_files.back().write(io::polar_json(p));
     }
     bf.airfoils.push_back(ref);
   }
-  io::OutputFile out(a.output);
   out.write(io::blade_file_json(bf));
   for (auto& f : blend_files) f.commit();
   out.commit();

@@ -8,6 +8,7 @@
 #include "cli_common.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/aerodyn_blade.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_write.hpp"
 
@@ -141,11 +142,11 @@ int run_aerodyn(const ExportArgs& a) {
   std::error_code ec;
   if (fs::exists(a.dir, ec) && !fs::is_directory(a.dir, ec)) bad("-o", "'" + a.dir + "' exists and is not a directory");
   fs::create_directories(a.dir, ec);
-  if (ec) bad("-o", "cannot create the directory '" + a.dir + "': " + ec.message());
+  if (ec) bad("-o", "cannot create the directory '" + a.dir + "': " + io::refusal(a.dir, ec));
   // Every file written whole, and none committed unless all could be written.
   std::vector<std::unique_ptr<io::OutputFile>> out;
   const auto add = [&](const std::string& file, const std::string& text) {
-    out.push_back(std::make_unique<io::OutputFile>((fs::path(a.dir) / file).string()));
+    out.push_back(std::make_unique<io::OutputFile>((fs::path(a.dir) / file).string(), "-o"));
     out.back()->write(text);
   };
   add(blade_dat, io::aerodyn_blade_text(nodes, "\"" + bf.name + "\" from " + from + ", by hydrobem export aerodyn"));
@@ -163,7 +164,7 @@ Command add_export(CLI::App& root) {
   CLI::App* exp = root.add_subcommand("export", "Write hydrobem blade files in other codes' formats");
   exp->require_subcommand(1);
   CLI::App* app = exp->add_subcommand("aerodyn", "Blade JSON → AeroDyn v15 blade file, AirfoilInfo files and a note (the inverse of import aerodyn)");
-  app->add_option("blade", args->blade, "Blade file (JSON)")->required()->check(CLI::ExistingFile);
+  app->add_option("blade", args->blade, "Blade file (JSON)")->required()->check(readable_file("blade file"));
   app->add_option("-o,--output", args->dir, "Output directory (created if missing)")->required();
   app->footer("Writes DIR/<stem>_AeroDyn_Blade.dat, DIR/<airfoil>.dat per airfoil and DIR/<stem>_README.md with the "
               "hub radius, blades, precone and fluid (kept in other AeroDyn/ElastoDyn files) and the import command back.");

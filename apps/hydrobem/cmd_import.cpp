@@ -43,6 +43,7 @@ int run(const ImportArgs& a) {
   b.precone = a.precone * deg;  // as the blade-file reader converts, so precones round-trip through export
   b.tip_radius = a.hub_radius + nodes.back().span;
 
+  io::OutputFile out(a.output, "-o");  // before the airfoil paths are made relative to its directory
   const fs::path out_dir = fs::absolute(fs::path(a.output)).parent_path();
   for (const auto& file : a.airfoils) {
     Polar p = io::read_polar(file);  // validates; names the airfoil file and line on error
@@ -72,7 +73,6 @@ int run(const ImportArgs& a) {
   }
   problems.throw_if_any(a.blade_dat);
 
-  io::OutputFile out(a.output);
   out.write(io::blade_file_json(bf));
   out.commit();
   return 0;
@@ -85,7 +85,7 @@ Command add_import(CLI::App& root) {
   CLI::App* imp = root.add_subcommand("import", "Convert other codes' rotor files to hydrobem blade files");
   imp->require_subcommand(1);
   CLI::App* app = imp->add_subcommand("aerodyn", "AeroDyn v15 blade file (BlSpn, BlTwist, BlChord, BlAFID) → blade JSON");
-  app->add_option("blade", args->blade_dat, "AeroDyn blade file")->required()->check(CLI::ExistingFile);
+  app->add_option("blade", args->blade_dat, "AeroDyn blade file")->required()->check(readable_file("AeroDyn blade file"));
   app->add_option("--airfoils", args->airfoils, "Airfoil files in BlAFID order (AeroDyn, JSON or CSV polars)")->required();
   app->add_option("--blades", args->blades, "Number of blades")->required();
   app->add_option("--hub-radius", args->hub_radius, "Hub radius (m); r = hub radius + BlSpn")->required();

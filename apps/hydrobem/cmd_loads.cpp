@@ -77,7 +77,7 @@ int run(const LoadsArgs& a) {
     writer.append_row(text, cells);
     unconverged += s.converged() ? 0 : 1;
   }
-  io::OutputFile out(a.output);
+  io::OutputFile out(a.output, "-o");
   out.write(text);
   out.commit();
   if (a.inflow.cavitation_sf && (!env.site.hub_depth || !std::all_of(rotor.elements.begin(), rotor.elements.end(),

@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_write.hpp"
 #include "hydrobem/io/study_file.hpp"
@@ -50,8 +51,11 @@ nlohmann::ordered_json response(const Response& r) {
           {"peak_overshoot_fraction_of_change", number(r.overshoot_fraction)}};
 }
 
-// best.json with its polars written beside it (best_airfoils/NAME.json), so it stands on its own.
-void write_best(const std::string& path, const Study& s, const OptimizeResult& r) {
+// Where best.json's polars go: <stem>_airfoils beside it.
+fs::path airfoil_folder(const std::string& path) { return fs::path(path).stem().string() + "_airfoils"; }
+
+// best.json (opened as `out`) with its polars written beside it (best_airfoils/NAME.json), so it stands on its own.
+void write_best(const std::string& path, io::OutputFile& out, const Study& s, const OptimizeResult& r) {
   io::BladeFile bf;
   bf.name = fs::path(path).stem().string();
   bf.source = "hydrobem optimize " + s.name + " (" + r.algorithm + ", " + std::to_string(r.evaluations) +
@@ -62,19 +66,17 @@ void write_best(const std::string& path, const Study& s, const OptimizeResult& r
   bf.site = s.env.site;
   bf.model = s.model;  // the switches it was optimised under: every command then solves it so
   bf.model_stated = true;
-  const fs::path target(path);
-  const fs::path dir = target.parent_path(), folder = target.stem().string() + "_airfoils";
-  if (!bf.blade.airfoils.empty()) fs::create_directories(dir / folder);
+  const fs::path dir = fs::path(path).parent_path(), folder = airfoil_folder(path);
+  if (!bf.blade.airfoils.empty()) io::create_output_directory(dir / folder, "-o");
   for (std::size_t k = 0; k < bf.blade.airfoils.size(); ++k) {
     const Polar& p = bf.blade.airfoils[k];
     const std::string name = p.name.empty() ? "airfoil" + std::to_string(k + 1) : p.name;
     const fs::path file = folder / (name + ".json");
-    io::OutputFile out((dir / file).string());
-    out.write(io::polar_json(p));
-    out.commit();
+    io::OutputFile polar((dir / file).string(), "-o");
+    polar.write(io::polar_json(p));
+    polar.commit();
     bf.airfoils.push_back({name, file.string(), {}});
   }
-  io::OutputFile out(path);
   out.write(io::blade_file_json(bf));
   out.commit();
 }
@@ -83,11 +85,16 @@ int run(const OptimizeArgs& a) {
   const Study s = io::read_study_file(a.study);  // every problem before any evaluation
   set_threads(a.threads);
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<io::OutputFile> history;
+  // Every output opened before the first evaluation: a path the system refuses fails at once.
+  io::OutputFile best(a.output, "-o");
+  if (const auto why = io::name_too_long(fs::path(a.output).parent_path() / airfoil_folder(a.output)))
+    bad("-o", "cannot create the directory for its polars '" + airfoil_folder(a.output).string() + "': " + *why);
+  std::optional<io::OutputFile> history, summary;
+  if (a.summary) summary.emplace(*a.summary, "--summary");
   std::string buffer;
   OptimizeHooks hooks;
   if (a.history) {
-    history.emplace(*a.history);
+    history.emplace(*a.history, "--history");
     buffer = "evaluation,objective,max_violation";
   }
   Progress progress("optimize", static_cast<std::size_t>(s.algorithm.max_evaluations * std::max(1, s.algorithm.multistart)),
@@ -120,7 +127,7 @@ int run(const OptimizeArgs& a) {
   if (!r.feasible)
     std::fprintf(stderr, "hydrobem optimize: warning: no feasible design found; the most violated constraint is %s "
                  "(by %s)\n", r.infeasible_constraint.c_str(), message_number(r.best.max_violation()).c_str());
-  write_best(a.output, s, r);
+  write_best(a.output, best, s, r);
   if (history) {
     history->write(buffer);
     history->commit();
@@ -141,9 +148,8 @@ int run(const OptimizeArgs& a) {
                             {"power_W", response(t.event.power)}, {"thrust_N", response(t.event.thrust)}});
     j["check_transients"] = transients;
     j["wall_time_s"] = wall;
-    io::OutputFile out(*a.summary);
-    out.write(j.dump(2) + "\n");
-    out.commit();
+    summary->write(j.dump(2) + "\n");
+    summary->commit();
   }
   return 0;
 }

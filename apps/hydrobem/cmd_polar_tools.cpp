@@ -36,7 +36,7 @@ void write_polar_file(const std::string& path, const Polar& polar, const std::st
   } else {
     throw InputError("command line", "-o", "the output must end in .json, .csv or .dat (AeroDyn), got '" + path + "'");
   }
-  io::OutputFile out(path);
+  io::OutputFile out(path, "-o");
   out.write(text);
   out.commit();
 }
@@ -138,7 +138,7 @@ int run_info(const InfoArgs& a) {
 Command add_polar_extend(CLI::App& pol) {
   auto a = std::make_shared<ExtendArgs>();
   CLI::App* app = pol.add_subcommand("extend", "Viterna 360° extension of every table that does not span ±180° (model.md §2)");
-  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn)")->required()->check(CLI::ExistingFile);
+  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn)")->required()->check(readable_file("polar file"));
   auto* cdmax = app->add_option("--cd-max", a->cd_max, "Flat-plate drag CDmax (raised to the data's largest cd)");
   auto* ar = app->add_option("--aspect-ratio", a->aspect_ratio, "Blade aspect ratio: CDmax = 1.11 + 0.018 AR (default 10)");
   cdmax->excludes(ar);
@@ -151,7 +151,7 @@ Command add_polar_extend(CLI::App& pol) {
 Command add_polar_correct3d(CLI::App& pol) {
   auto a = std::make_shared<Correct3dArgs>();
   CLI::App* app = pol.add_subcommand("correct3d", "3-D rotational augmentation (Du–Selig or Snel) at one blade station");
-  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn)")->required()->check(CLI::ExistingFile);
+  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn)")->required()->check(readable_file("polar file"));
   app->add_option("--r-over-R", a->r_over_R, "Station radius over tip radius")->required();
   app->add_option("--c-over-r", a->c_over_r, "Chord over station radius")->required();
   app->add_option("--tsr", a->tsr, "Tip-speed ratio (Du–Selig)")->default_str("7");
@@ -164,7 +164,7 @@ Command add_polar_correct3d(CLI::App& pol) {
 Command add_polar_convert(CLI::App& pol) {
   auto a = std::make_shared<ConvertArgs>();
   CLI::App* app = pol.add_subcommand("convert", "Convert between JSON, CSV and AeroDyn AirfoilInfo (.dat) polars, all tables");
-  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn v1.01 or v13)")->required()->check(CLI::ExistingFile);
+  app->add_option("input", a->in, "Polar file (JSON, CSV, AeroDyn v1.01 or v13)")->required()->check(readable_file("polar file"));
   app->add_option("-o,--output", a->out, "Output polar (.json, .csv or .dat)")->required();
   return {app, [a] { return run_convert(*a); }};
 }
@@ -172,7 +172,7 @@ Command add_polar_convert(CLI::App& pol) {
 Command add_polar_info(CLI::App& pol) {
   auto a = std::make_shared<InfoArgs>();
   CLI::App* app = pol.add_subcommand("info", "α range, zero-lift angle, lift slope, cl_max, best cl/cd and cp_min there, per table (CSV)");
-  app->add_option("input", a->in, "Polar file")->required()->check(CLI::ExistingFile);
+  app->add_option("input", a->in, "Polar file")->required()->check(readable_file("polar file"));
   return {app, [a] { return run_info(*a); }};
 }
 

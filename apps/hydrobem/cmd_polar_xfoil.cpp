@@ -57,7 +57,7 @@ int run(const XfoilArgs& a) {
   for (const auto& p : io::validate(rq, re)) problems.add("--" + p.where, p.message);
   problems.throw_if_any("command line");
 
-  io::OutputFile out(a.output);  // fails before the XFoil runs if the file cannot be created
+  io::OutputFile out(a.output, "-o");  // fails before the XFoil runs if the file cannot be created
   const auto runs = io::xfoil_polar(rq, re, a.jobs);
 
   Polar polar;
@@ -101,7 +101,7 @@ Command add_polar_xfoil(CLI::App& pol) {
       "xfoil", "XFoil 6.99 (apt-get install xfoil xvfb), one process per Re, marching from 0° both ways → JSON polar");
   app->add_option("--naca", a->naca, "NACA four-digit designation, e.g. 4415");
   app->add_option("--coords", a->coords, "Airfoil coordinates file (XFoil format: optional name line, then x y)")
-      ->check(CLI::ExistingFile);
+      ->check(readable_file("coordinates file"));
   app->add_option("--re", a->re, "Reynolds numbers: start:stop:step, a,b,c or one value")->required();
   app->add_option("--alpha", a->alpha, "Angles of attack (deg)")->default_str("-10:25:0.5");
   app->add_option("--ncrit", a->ncrit, "e^N transition criterion Ncrit")->default_str("9");

@@ -126,9 +126,9 @@ int run(const PowerCurveArgs& a) {
                                 {"probability_outside_speeds", energy->probability_outside}};
     if (s.law == ControlLaw::variable_speed_pitch) j["rated_rpm"] = pc.omega_rated / rpm;
     summary_text = j.dump(2) + "\n";
-    if (a.summary) summary.emplace(*a.summary);
+    if (a.summary) summary.emplace(*a.summary, "--summary");
   }
-  io::OutputFile out(a.output);
+  io::OutputFile out(a.output, "-o");
   out.write(text);
   if (summary) summary->write(summary_text);
   out.commit();

@@ -120,9 +120,9 @@ int run_case(const SimulateArgs& a) {
     if (const std::string note = record_note(case_wave_field(c), c.time.duration); !note.empty())
       std::fprintf(stderr, "hydrobem simulate: warning: %s\n", note.c_str());
   set_threads(a.threads);
-  io::OutputFile series(a.output);
+  io::OutputFile series(a.output, "-o");
   std::optional<io::OutputFile> summary;
-  if (a.summary) summary.emplace(*a.summary);
+  if (a.summary) summary.emplace(*a.summary, "--summary");
   std::string buffer = header();
   Progress progress("simulate", static_cast<std::size_t>(step_count(c.time)), a.progress);
   RunHooks hooks;

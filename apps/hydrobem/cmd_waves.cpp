@@ -104,7 +104,7 @@ int run(const WavesArgs& a) {
   const auto steps = static_cast<long>(std::floor(ratio + 1e-9));  // rows at 0, dt, ..., steps dt <= duration
 
   const WaveField field = make_wave_field(s, water_depth, c.current_speed.at(0.0), c.env.fluid.gravity, c.env.fluid.density);
-  io::OutputFile out(a.output);
+  io::OutputFile out(a.output, "-o");
   std::string buffer = header;
   std::vector<std::vector<double>> elevation(points.size());
   for (auto& e : elevation) e.reserve(static_cast<std::size_t>(steps) + 1);

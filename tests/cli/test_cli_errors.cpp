@@ -475,3 +475,65 @@ TEST_CASE("cli: current-profile and resource tables out of range exit 2 naming t
   CHECK(h.exit_code == 2);
   CHECK_THAT(h.err, Contains("hours.csv: line 3: hours must be <= 1000000 (got 10000000)"));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Paths the system refuses (issue 18: a name over 255 bytes was "filesystem error: File name too long",
+// exit code 1, naming neither the option nor the pointer)
+
+TEST_CASE("cli: a name over 255 bytes in any input or output path exits 2 naming the option or pointer and the limit",
+          "[cli][errors][paths]") {
+  const std::string dir = temp_dir("err-long-names");
+  const std::string name = std::string(295, 'n') + ".json";  // 300 bytes
+  const std::string rule = "file name too long (a name in the path is 300 bytes; the system allows 255 a name, 4095 a path)";
+  nlohmann::json c = nlohmann::json::parse(slurp(source_path("studies/transients-rm1/cases/c_current_step.json")));
+  c["blade"] = name;
+  write_text(dir + "/case.json", c.dump(2));
+  nlohmann::json s = nlohmann::json::parse(slurp(source_path("studies/rm1-optimize/study.json")));
+  s["start"] = rm1;
+  write_text(dir + "/study.json", s.dump(2));
+  s["objective"] = {{"fit", {{"target", name}}}};
+  write_text(dir + "/fit.json", s.dump(2));
+  const std::vector<std::string> inputs = {"case.json", "fit.json", "study.json"};
+  const std::string design = "design --tsr 6 --blades 3 --tip-radius 5 --hub-radius 0.5 --airfoils 0.2:" +
+                             q(source_path("blades/polars/naca44xx/naca4412.json")) + ",1:" +
+                             q(source_path("blades/polars/naca44xx/naca4421.json"));
+  struct Run {
+    std::string args, expected;
+  };
+  const std::vector<Run> runs = {
+      {"curve " + q(rm1) + " --tsr 7 -o " + name, "command line: -o: '" + name + "': cannot create the output file: " + rule},
+      {"loads " + q(rm1) + " --tsr 7 -o " + name, "command line: -o: '" + name + "'"},
+      {"power-curve " + q(rm1) + " --speeds 1:2:0.5 --rated-power 5e5 --resource rayleigh:1.5 --summary " + name,
+       "command line: --summary: '" + name + "': cannot create the output file: " + rule},
+      {"simulate case.json", "case.json: /blade: cannot open the blade file '" + name + "': " + rule},
+      {"optimize fit.json", "fit.json: /objective/fit/target: cannot open the fit table '" + name + "': " + rule},
+      {"optimize study.json -o " + name, "command line: -o: '" + name + "': cannot create the output file: " + rule},
+      {"optimize study.json -o best.json --history " + name, "command line: --history: '" + name + "'"},
+      {"optimize study.json -o " + std::string(248, 'b') + ".json",
+       "command line: -o: cannot create the directory for its polars '" + std::string(248, 'b') + "_airfoils': file name too long"},
+      {design + " -o " + name, "command line: -o: '" + name + "': cannot create the output file: " + rule},
+      {"export aerodyn " + q(rm1) + " -o " + name, "command line: -o: cannot create the directory '" + name + "': " + rule},
+      {"polar info " + name, "input: cannot open the polar file '" + name + "': " + rule},
+      {"import aerodyn " + q(rm1_dat) + " --airfoils" + rm1_airfoils() + " --blades 2 --hub-radius 1 -o " + name,
+       "command line: -o: '" + name + "': cannot create the output file: " + rule},
+      {"curve " + name, name + ": cannot open file: " + rule},
+  };
+  for (const auto& r : runs) {
+    const auto out = run_cli(r.args, dir);
+    INFO(r.args.substr(0, 80) << "\n" << out.err);
+    CHECK(out.exit_code == 2);
+    CHECK_THAT(out.err, Contains(r.expected));
+    CHECK_THAT(out.err, !Contains("filesystem error"));
+    CHECK(dir_listing(dir) == inputs);  // no output, temporary or directory left behind
+  }
+}
+
+TEST_CASE("cli: an output name that fits is written though its temporary's would not (control)", "[cli][errors][paths]") {
+  const std::string dir = temp_dir("err-long-name-fits");
+  const std::string name = std::string(251, 'f') + ".csv";  // 255 bytes, the most a name may have
+  const auto r = run_cli("curve " + q(rm1) + " --tsr 7 -o " + name, dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(dir + "/" + name).rfind("speed_mps,tsr,rpm,", 0) == 0);
+  CHECK(dir_listing(dir) == std::vector<std::string>{name});
+}

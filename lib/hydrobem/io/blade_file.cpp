@@ -9,6 +9,7 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/geometry/rotor.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/json_object.hpp"
 #include "hydrobem/io/model_switches.hpp"
 #include "hydrobem/io/output.hpp"
@@ -215,8 +216,8 @@ BladeFile read_blade_file(const std::string& path) {
     const auto& ref = bf.airfoils[i];
     const fs::path file = dir / ref.file;
     const std::string where = pointer_join("/airfoils", ref.name) + "/file";
-    if (!fs::is_regular_file(file)) {
-      p.add(where, "no such polar file '" + file.string() + "'");
+    if (const auto why = unreadable(file, "polar file")) {
+      p.add(where, *why);
       continue;
     }
     try {

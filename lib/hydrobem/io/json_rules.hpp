@@ -4,7 +4,6 @@
 // (resolved by the caller, their own problems kept under their own names).
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <initializer_list>
 #include <limits>
 #include <optional>
@@ -12,6 +11,7 @@
 #include <utility>
 
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/json_object.hpp"
 
 namespace hydrobem::io {
@@ -86,13 +86,12 @@ std::optional<T> choice(JsonObject& o, const char* key, bool required, Names<T> 
   return s ? match(*s, names, o.at(key), o.problems()) : std::nullopt;
 }
 
-// Reads a file an input names: a missing or unopenable one is reported at `where`, its own problems
-// keep its name.
+// Reads a file an input names: a missing or unopenable one (a name the system refuses included) is
+// reported at `where`, its own problems keep its name.
 template <class Read>
 auto referenced(const std::filesystem::path& file, const std::string& where, const char* what, Problems& p, Read&& read)
     -> std::optional<decltype(read(std::string()))> {
-  if (!std::filesystem::is_regular_file(file)) p.add(where, std::string("no such ") + what + " '" + file.string() + "'");
-  else if (!std::ifstream(file)) p.add(where, std::string("cannot open the ") + what + " '" + file.string() + "'");
+  if (const auto why = unreadable(file, what)) p.add(where, *why);
   else
     try {
       return read(file.string());

@@ -1,35 +1,64 @@
 #include "hydrobem/io/output.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <climits>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
 #include <unistd.h>
 
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
+#include "hydrobem/io/file_access.hpp"
 
 namespace hydrobem::io {
 
-OutputFile::OutputFile(const std::string& path) : path_(path) {
-  std::error_code link_ec;
-  if (std::filesystem::is_symlink(path, link_ec)) path_ = std::filesystem::weakly_canonical(path).string();  // replace the target
+namespace {
+// The temporary's name beside the target, shortened so that it fits where the target's name fits.
+std::string temporary_name(const std::string& target) {
+  const std::filesystem::path p(target);
+  const std::string suffix = ".tmp." + std::to_string(::getpid());
+  std::string name = p.filename().string();
+  if (name.size() + suffix.size() > NAME_MAX) name.resize(NAME_MAX > suffix.size() ? NAME_MAX - suffix.size() : 0);
+  return (p.parent_path() / (name + suffix)).string();
+}
+}  // namespace
+
+OutputFile::OutputFile(const std::string& path, const std::string& option) : path_(path) {
   if (path.empty() || path == "-") {
     f_ = stdout;
     return;
   }
+  const auto refuse = [&](const std::string& why) {
+    if (option.empty()) throw InputError(path, "", why);
+    throw InputError("command line", option, "'" + path + "': " + why);
+  };
+  const auto errno_refusal = [&](int err) {
+    return refusal(path, std::error_code(err != 0 ? err : EIO, std::generic_category()));
+  };
   std::error_code ec;
+  if (std::filesystem::is_symlink(path, ec)) {
+    const auto target = std::filesystem::weakly_canonical(path, ec);  // replace the link's target
+    if (ec) refuse("cannot resolve the link: " + refusal(path, ec));
+    path_ = target.string();
+  }
   const auto status = std::filesystem::status(path_, ec);
-  if (std::filesystem::is_directory(status)) throw std::runtime_error(path + ": is a directory");
+  if (std::filesystem::is_directory(status)) refuse("is a directory");
   if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
     // A device or pipe (/dev/null, a FIFO): written in place, never replaced by a rename.
+    errno = 0;
     f_ = std::fopen(path_.c_str(), "wb");
-    if (!f_) throw std::runtime_error(path + ": cannot open for writing");
+    if (!f_) refuse("cannot open for writing: " + errno_refusal(errno));
     direct_ = true;
     return;
   }
-  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  // The temporary's name is shortened to fit, so the target's own length is checked here, not at the rename.
+  if (const auto why = name_too_long(path_)) refuse("cannot create the output file: " + *why);
+  tmp_ = temporary_name(path_);
+  errno = 0;
   f_ = std::fopen(tmp_.c_str(), "wb");
-  if (!f_) throw std::runtime_error(path + ": cannot create output file");
+  if (!f_) refuse("cannot create the output file: " + errno_refusal(errno));  // nothing was created
 }
 
 OutputFile::~OutputFile() {

@@ -10,8 +10,9 @@ namespace hydrobem::io {
 
 class OutputFile {
  public:
-  // path "-" or empty: standard output. Throws std::runtime_error when the file cannot be created.
-  explicit OutputFile(const std::string& path);
+  // path "-" or empty: standard output. A path the system refuses (a name over 255 bytes, a missing
+  // directory) is an InputError naming `option` on the command line, or the file itself when empty.
+  explicit OutputFile(const std::string& path, const std::string& option = "");
   ~OutputFile();  // without commit(), the temporary is removed and the target left untouched
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;

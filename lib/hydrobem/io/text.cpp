@@ -1,17 +1,23 @@
 #include "hydrobem/io/text.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/io/file_access.hpp"
 
 namespace hydrobem::io {
 
 std::string read_text_file(const std::string& path) {
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
+  if (!in) {
+    const int err = errno;  // the system's reason, e.g. a name over 255 bytes
+    throw InputError(path, "", "cannot open file" + (err != 0 ? ": " + refusal(path, std::error_code(err, std::generic_category())) : std::string()));
+  }
   std::ostringstream s;
   s << in.rdbuf();
   std::string text = s.str();
