@@ -9,6 +9,7 @@
 
 #include "cli_common.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
 #include "hydrobem/io/file_access.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_write.hpp"
@@ -81,7 +82,19 @@ void write_best(const std::string& path, io::OutputFile& out, const Study& s, co
   out.commit();
 }
 
+int run_study(const OptimizeArgs& a);
+
+// A model limit met during the run names the study file and the key to change (exit code 2); no output is
+// committed.
 int run(const OptimizeArgs& a) {
+  try {
+    return run_study(a);
+  } catch (const ModelLimit& e) {
+    throw InputError(a.study, e.where(), e.what());
+  }
+}
+
+int run_study(const OptimizeArgs& a) {
   const Study s = io::read_study_file(a.study);  // every problem before any evaluation
   set_threads(a.threads);
   const auto t0 = std::chrono::steady_clock::now();

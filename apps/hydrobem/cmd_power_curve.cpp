@@ -53,8 +53,20 @@ Resource parse_resource(const std::string& text) {
       if (!x || !(*x > 0.0)) bad("--resource", "parameters must be numbers > 0 (got '" + text + "')");
       v.push_back(*x);
     }
-    if (kind == "weibull" && v.size() == 2) return Resource::weibull(v[0], v[1]);
-    if (kind == "rayleigh" && v.size() == 1) return Resource::rayleigh(v[0]);
+    // Beyond these ranges the density under- or overflows (a NaN energy).
+    const auto within = [&](double x, double lo, double hi, const std::string& what) {
+      if (!(x >= lo && x <= hi))
+        bad("--resource", what + " must lie within [" + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(x) + ")");
+    };
+    if (kind == "weibull" && v.size() == 2) {
+      within(v[0], io::resource_shape_min, io::resource_shape_max, "the Weibull shape K");
+      within(v[1], io::resource_speed_min_mps, io::resource_speed_max_mps, "the Weibull scale C (m/s)");
+      return Resource::weibull(v[0], v[1]);
+    }
+    if (kind == "rayleigh" && v.size() == 1) {
+      within(v[0], io::resource_speed_min_mps, io::resource_speed_max_mps, "the Rayleigh mean (m/s)");
+      return Resource::rayleigh(v[0]);
+    }
     bad("--resource", "expected weibull:K,C or rayleigh:MEAN (got '" + text + "')");
   }
   return io::read_resource_histogram(text);

@@ -294,6 +294,18 @@ std::vector<BadStudy> bad_studies() {
       {"operating tsr and rpm", [](json& s) { s["operating"]["rpm"] = 12; }, "/operating", "must give tsr or rpm, not both"},
       {"a zero rpm step", [](json& s) { s["check_transients"]["rpm_step"] = 0; }, "/check_transients/rpm_step",
        "must not be 0 (no step)"},
+      {"fit weights of 1e308 (issue 18)",
+       [](json& s) {
+         s["objective"] = {{"fit", {{"target", "table.csv"}, {"weights", {{"cp", 1e308}}}}}};
+         s.erase("constraints");
+       },
+       "/objective/fit/weights/cp", "must be <= 1000000 (got 1e+308) (weights are relative: within [0, 1e6], at least one > 0",
+       {{"table.csv", "tsr,cp\n4,0.3\n6,0.4\n8,0.4\n"}}},
+      {"a Weibull shape of 1e308",
+       [](json& s) {
+         s["objective"] = {{"max-energy", {{"speeds_mps", "0.5:3:0.5"}, {"rated_power_W", 5e5}, {"resource", {{"weibull", {{"k", 1e308}, {"c", 2}}}}}}}};
+       },
+       "/objective/max-energy/resource/weibull/k", "must be <= 20 (got 1e+308)"},
       {"multistart algorithm without its local one", [](json& s) { s["algorithm"]["name"] = "G_MLSL_LDS"; }, "/algorithm/local",
        "is required by G_MLSL_LDS"},
   };
@@ -324,6 +336,24 @@ TEST_CASE("optimize: bad study files exit 2 naming the file and the pointer, bef
       }
     }
   }
+}
+
+TEST_CASE("optimize: the thesis fit with weights of 1e308 exits 2 naming the weight and its range, writing nothing (issue 18)",
+          "[cli][optimize][errors]") {
+  // It wrote inf into history.csv and a best.json telling the user to run `curve --pitch nan --tsr nan`, exit 0.
+  const std::string dir = temp_dir("optimize-fit-weights");
+  const std::string root = source_path("studies/thesis-reproduction") + "/";
+  json s = json::parse(slurp(root + "fit.json"));
+  for (auto& a : s["start"]["design"]["airfoils"]) a["file"] = root + a["file"].get<std::string>();
+  s["objective"]["fit"]["target"] = root + s["objective"]["fit"]["target"].get<std::string>();
+  s["objective"]["fit"]["weights"]["cp"] = 1e308;
+  write_text(fs::path(dir) / "fit.json", s.dump(2));
+  const auto r = run_cli("optimize fit.json -o best.json --history history.csv --summary summary.json", dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("fit.json: /objective/fit/weights/cp: must be <= 1000000 (got 1e+308) (weights are relative: "
+                             "within [0, 1e6], at least one > 0, so that the objective stays finite)"));
+  CHECK(hydrobem::test::dir_listing(dir) == std::vector<std::string>{"fit.json"});
 }
 
 // ---------------------------------------------------------------------------------------------

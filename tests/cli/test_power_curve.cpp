@@ -193,3 +193,19 @@ TEST_CASE("power-curve rejects inconsistent control settings", "[cli][power_curv
   const auto no_rated = run_cli("power-curve '" + source_path("blades/rm1.json") + "' --speeds 1");
   CHECK(no_rated.exit_code == 2);
 }
+
+TEST_CASE("power-curve: Weibull and Rayleigh parameters whose density overflows exit 2 with the range (issue 18)",
+          "[cli][power_curve][errors]") {
+  const std::string dir = temp_dir("power-curve-resource-range");
+  const std::string b = "power-curve '" + source_path("blades/rm1.json") + "' --speeds 1:2:0.5 --rated-power 5e5 --summary e.json";
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {" --resource weibull:1e308,2", "command line: --resource: the Weibull shape K must lie within [0.1, 20] (got 1e+308)"},
+           {" --resource weibull:2,1e-300", "command line: --resource: the Weibull scale C (m/s) must lie within [0.01, 100] (got 1e-300)"},
+           {" --resource rayleigh:1e308", "command line: --resource: the Rayleigh mean (m/s) must lie within [0.01, 100] (got 1e+308)"}}) {
+    const auto r = run_cli(b + args, dir);
+    INFO(args << ": " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(message));
+    CHECK(hydrobem::test::dir_listing(dir).empty());
+  }
+}

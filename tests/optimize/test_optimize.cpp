@@ -288,3 +288,28 @@ TEST_CASE("when the polars follow the chord the optimiser's Cp is that of the bl
     CHECK(std::abs(cp_stale - cp) > 1e-4);
   }
 }
+
+TEST_CASE("a non-finite objective is refused naming the study's key, never optimised (issue 18: fit weights of 1e308)",
+          "[optimize][fit][limits]") {
+  // The reader bounds the weights to [0, 1e6]; this study is built past it, as a backstop's test must be.
+  Study s = glauert_study();
+  s.algorithm.max_evaluations = 5;
+  FitTarget& f = s.objective.fit;
+  f.tsr = {4.0, 6.0, 8.0};
+  f.cp = {10.0, 10.0, 10.0};  // (cp - 10)^2 ~ 90 a row: 1e308 times that overflows
+  f.weight_cp = 1e308, f.weight_ct = f.weight_cq = 0.0;
+  s.objective.kind = Objective::Kind::fit;
+  bool refused = false;
+  try {
+    optimize(s);
+  } catch (const ModelLimit& e) {
+    refused = true;
+    CHECK(e.where() == "/objective/fit");
+    CHECK_THAT(e.what(), Catch::Contains("the objective is not finite (got inf) at the start design: the study's numbers overflow the model"));
+  }
+  CHECK(refused);
+  f.weight_cp = 1e6;  // the reader's largest weight: finite
+  const OptimizeResult r = optimize(s);
+  CHECK(std::isfinite(r.best.objective));
+  CHECK(std::isfinite(r.best.tsr));
+}

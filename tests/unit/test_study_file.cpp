@@ -699,6 +699,17 @@ TEST_CASE("study file: the fit table", "[io][study_file]") {
     std::tie(path, o) = fit("tsr,cp,ct\n4,0.3,0.6\n6,0.4,0.8\n8,0.4,0.9\n", {{"cp", 0}, {"ct", 0}});
     CHECK_PROBLEM(path, o, "/objective/fit/weights", "must give a weight > 0 to at least one of the fit table's columns (cp, ct)");
   }
+  SECTION("a weight of 1e308 (issue 18: inf in the history, NaN in best.json), any beyond 1e6") {
+    auto [path, o] = fit("tsr,cp,ct\n4,0.3,0.6\n6,0.4,0.8\n8,0.4,0.9\n", {{"cp", 1e308}});
+    CHECK_PROBLEM(path, o, "/objective/fit/weights/cp",
+                  "must be <= 1000000 (got 1e+308) (weights are relative: within [0, 1e6], at least one > 0, so that the objective stays finite)");
+    CHECK(o.problems.size() == 1);
+    std::tie(path, o) = fit("tsr,cp,ct\n4,0.3,0.6\n6,0.4,0.8\n8,0.4,0.9\n", {{"cp", 1}, {"ct", 1.000001e6}});
+    CHECK_PROBLEM(path, o, "/objective/fit/weights/ct", "must be <= 1000000 (got 1000001)");
+    const auto [good, kept] = fit("tsr,cp,ct\n4,0.3,0.6\n6,0.4,0.8\n8,0.4,0.9\n", {{"cp", 1e6}, {"ct", 0}});
+    INFO(problem_list(kept));
+    CHECK_FALSE(kept.threw);
+  }
   SECTION("no such file") {
     const auto [path, o] = load_in(dir, with("/objective", {{"fit", {{"target", "nowhere.csv"}}}}));
     CHECK_PROBLEM(path, o, "/objective/fit/target", "no such fit table");
@@ -724,9 +735,20 @@ TEST_CASE("study file: the max-energy objective's resource", "[io][study_file]")
     const auto [path, o] = load("resource-weibull", energy({{"weibull", {{"k", 2}}}}));
     CHECK_PROBLEM(path, o, "/objective/max-energy/resource/weibull/c", "is required");
   }
+  SECTION("Weibull and Rayleigh parameters whose density under- or overflows (issue 18: a NaN energy)") {
+    const std::string rule = "/objective/max-energy/resource/";
+    auto [path, o] = load("resource-weibull-k", energy({{"weibull", {{"k", 1e308}, {"c", 2}}}}));
+    CHECK_PROBLEM(path, o, rule + "weibull/k", "must be <= 20 (got 1e+308)");
+    std::tie(path, o) = load("resource-weibull-c", energy({{"weibull", {{"k", 2}, {"c", 1e-300}}}}));
+    CHECK_PROBLEM(path, o, rule + "weibull/c", "must be >= 0.01 (got 1e-300)");
+    std::tie(path, o) = load("resource-rayleigh-big", energy({{"rayleigh", {{"mean_mps", 1e308}}}}));
+    CHECK_PROBLEM(path, o, rule + "rayleigh/mean_mps", "must be <= 100 (got 1e+308)");
+    std::tie(path, o) = load("resource-edges", energy({{"weibull", {{"k", 20}, {"c", 0.01}}}}));
+    CHECK_FALSE(o.threw);
+  }
   SECTION("a negative Rayleigh mean") {
     const auto [path, o] = load("resource-rayleigh", energy({{"rayleigh", {{"mean_mps", -1}}}}));
-    CHECK_PROBLEM(path, o, "/objective/max-energy/resource/rayleigh/mean_mps", "must be > 0 (got -1)");
+    CHECK_PROBLEM(path, o, "/objective/max-energy/resource/rayleigh/mean_mps", "must be >= 0.01 (got -1)");
   }
   SECTION("both, a number, a missing histogram") {
     auto [path, o] = load("resource-both", energy({{"weibull", {{"k", 2}, {"c", 1}}}, {"rayleigh", {{"mean_mps", 1}}}}));

@@ -8,4 +8,9 @@ namespace hydrobem::io {
 
 Resource read_resource_histogram(const std::string& path);
 
+// The ranges of a Weibull resource's shape k and scale c (m/s) and of a Rayleigh mean (m/s), in power-curve's
+// --resource and a study's resource: beyond them the density under- or overflows and the energy is NaN.
+inline constexpr double resource_shape_min = 0.1, resource_shape_max = 20.0;
+inline constexpr double resource_speed_min_mps = 0.01, resource_speed_max_mps = 100.0;
+
 }  // namespace hydrobem::io

@@ -39,6 +39,12 @@ constexpr Range rpm_range{0.0, 1e5, true};
 constexpr Range pitch_deg_range{-180.0, 180.0};
 constexpr Range twist_bound_deg{-90.0, 90.0};
 constexpr Range step_range{-0.9, 1.0, true, true};  // relative steps of check_transients
+// Fit weights are relative; bounded so that the weighted squares stay finite (1e308 made the objective inf).
+constexpr Range weight_range{0.0, 1e6};
+const char* const weight_rule = " (weights are relative: within [0, 1e6], at least one > 0, so that the objective stays finite)";
+// A Weibull resource's shape and scale, a Rayleigh mean: beyond these its density under- or overflows (NaN energy).
+constexpr Range weibull_shape_range{resource_shape_min, resource_shape_max};
+constexpr Range resource_speed_range{resource_speed_min_mps, resource_speed_max_mps};
 
 std::string number_pair(double a, double b) { return "[" + message_number(a) + ", " + message_number(b) + "]"; }
 
@@ -328,12 +334,12 @@ std::optional<Resource> read_resource(const json& j, const std::string& where, c
   }
   if (w) {
     JsonObject wo(*w, o.at("weibull"), p);
-    const auto k = ranged(wo, "k", true, positive), c = ranged(wo, "c", true, positive);
+    const auto k = ranged(wo, "k", true, weibull_shape_range), c = ranged(wo, "c", true, resource_speed_range);
     wo.reject_unknown();
     return k && c ? std::optional(Resource::weibull(*k, *c)) : std::nullopt;
   }
   JsonObject ro(*r, o.at("rayleigh"), p);
-  const auto mean = ranged(ro, "mean_mps", true, positive);
+  const auto mean = ranged(ro, "mean_mps", true, resource_speed_range);
   ro.reject_unknown();
   return mean ? std::optional(Resource::rayleigh(*mean)) : std::nullopt;
 }
@@ -414,7 +420,11 @@ void read_fit(const json& j, const fs::path& dir, FitTarget& f, Problems& p) {
   bool any = false, ok = true;
   for (std::size_t k = 0; k < weights.size(); ++k) {
     const auto& [key, weight] = weights[k];
-    const auto v = ranged(wo, key, false, non_negative);
+    auto v = wo.number(key, false);
+    if (const auto why = v ? range_problem(*v, weight_range) : std::nullopt) {
+      wo.problems().add(wo.at(key), *why + weight_rule);
+      v.reset();
+    }
     ok = ok && (v || !wo.member(key, false));
     *weight = v.value_or(0.0);
     if (!table || *weight == 0.0) continue;

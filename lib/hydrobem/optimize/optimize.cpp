@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "hydrobem/core/error.hpp"
 #include "hydrobem/geometry/rotor.hpp"
 #include "hydrobem/optimize/nlopt_adapter.hpp"
 #include "hydrobem/optimize/parametrization.hpp"
@@ -22,6 +23,27 @@ double stated_objective(const Study& s, const Evaluation& e) {
   return e.objective;
 }
 
+namespace {
+
+// A non-finite objective or constraint would steer NLopt to NaN designs and reach best.json ("curve --pitch
+// nan"): refused as a model limit naming the study's key, whatever the ranges let through.
+void require_finite(const Study& s, const Evaluation& e, const std::string& design) {
+  const auto refuse = [&](const std::string& where, const std::string& what, double v) {
+    throw ModelLimit(where, what + " is not finite (got " + message_number(v) + ") at " + design +
+                                ": the study's numbers overflow the model");
+  };
+  if (!std::isfinite(e.objective)) {
+    const char* where = s.objective.kind == Objective::Kind::fit          ? "/objective/fit"
+                        : s.objective.kind == Objective::Kind::max_energy ? "/objective/max-energy"
+                                                                           : "/objective";
+    refuse(where, "the objective", e.objective);
+  }
+  for (const double g : e.constraints)
+    if (std::isnan(g) || std::isinf(g)) refuse("/constraints", "a constraint", g);
+}
+
+}  // namespace
+
 OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
   const Rotor start_rotor = make_rotor(s.blade);
   const Parametrization par(s, start_rotor);
@@ -35,6 +57,7 @@ OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
     if (e0 > 0.0) reference = e0;
   }
   out.start = evaluate(s, par, u_start, reference);
+  require_finite(s, out.start, "the start design");
 
   NloptProblem problem;
   problem.n = par.layout().size();
@@ -43,6 +66,7 @@ OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
   std::vector<DesignPoint> scratch(static_cast<std::size_t>(omp_get_max_threads()), par.apply(u_start));
   problem.evaluate = [&](const std::vector<double>& u, double& f, std::vector<double>& g) {
     const Evaluation e = evaluate(s, par, u, reference, scratch[static_cast<std::size_t>(omp_get_thread_num())]);
+    require_finite(s, e, "a design the optimiser tried");
     f = e.objective;
     g = e.constraints;
   };
@@ -81,6 +105,7 @@ OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
     out.evaluations += r.evaluations;
     out.solves += r.solves;
     const Evaluation e = evaluate(s, par, r.u, reference);
+    require_finite(s, e, "the design the optimiser returned");
     const bool feasible = e.max_violation() <= feasible_tol;
     const bool better = !have || (feasible && best.max_violation() > feasible_tol) ||
                         (feasible == (best.max_violation() <= feasible_tol) &&
