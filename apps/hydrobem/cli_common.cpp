@@ -184,6 +184,15 @@ void set_threads(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
 }
 
+std::string duration_text(double seconds) {
+  char s[48];
+  if (seconds < 120.0) std::snprintf(s, sizeof s, "%.2g s", seconds);
+  else if (seconds < 7200.0) std::snprintf(s, sizeof s, "%.0f min", seconds / 60.0);
+  else if (seconds < 172800.0) std::snprintf(s, sizeof s, "%.1f h", seconds / 3600.0);
+  else std::snprintf(s, sizeof s, "%.3g days", seconds / 86400.0);
+  return s;
+}
+
 void require_range(double v, const std::string& option, double lo, double hi) {
   if (!(std::isfinite(v) && v >= lo && v <= hi)) {
     std::ostringstream s;

@@ -84,6 +84,9 @@ void set_threads(int threads);
 // A cell of a CSV row: the shortest exact number, or empty for NaN (unavailable).
 void append_cell(std::string& row, double v);
 
+// A duration for a work estimate on stderr: "40 s", "12 min", "3.5 h", "2.1 days".
+std::string duration_text(double seconds);
+
 // Throws InputError("command line", option, ...) unless v is finite and inside [lo, hi].
 void require_range(double v, const std::string& option, double lo, double hi);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <omp.h>
 #include <optional>
 
 #include "cli_common.hpp"
@@ -14,6 +15,7 @@
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/polar_write.hpp"
 #include "hydrobem/io/study_file.hpp"
+#include "hydrobem/optimize/nlopt_adapter.hpp"
 #include "hydrobem/optimize/optimize.hpp"
 #include "hydrobem/optimize/parametrization.hpp"
 
@@ -82,6 +84,28 @@ void write_best(const std::string& path, io::OutputFile& out, const Study& s, co
   out.commit();
 }
 
+// The run's bound on stderr before it starts, when it could pass a minute: max_evaluations x multistart
+// evaluations, each a solve of the design and, for a gradient algorithm, 2n more spread over the threads,
+// timed on the start design.
+void estimate_work(const Study& s, double start_seconds) {
+  const AlgorithmSettings& al = s.algorithm;
+  const bool gradient = needs_gradient(al.name) || (!al.local.empty() && needs_gradient(al.local));
+  const double n = static_cast<double>(variable_layout(s).names.size());
+  const double threads = std::max(1, omp_get_max_threads());
+  const double each = start_seconds * (gradient ? 1.0 + std::ceil(2.0 * n / threads) : 1.0);
+  const double evaluations = static_cast<double>(al.max_evaluations) * std::max(1, al.multistart);
+  const double total = each * evaluations;
+  if (total < 60.0) return;
+  const std::string how = gradient ? " (the design and " + std::to_string(static_cast<int>(2 * n)) + " finite differences on " +
+                                         std::to_string(static_cast<int>(threads)) + " threads)"
+                                   : "";
+  std::fprintf(stderr,
+               "hydrobem optimize: up to %s evaluations (max_evaluations %d x multistart %d) of about %s each%s: up to "
+               "about %s; it stops sooner once converged\n",
+               message_number(evaluations).c_str(), al.max_evaluations, std::max(1, al.multistart), duration_text(each).c_str(),
+               how.c_str(), duration_text(total).c_str());
+}
+
 int run_study(const OptimizeArgs& a);
 
 // A model limit met during the run names the study file and the key to change (exit code 2); no output is
@@ -130,6 +154,7 @@ int run_study(const OptimizeArgs& a) {
     }
   };
   hooks.progress = [&](long n) { progress.update(static_cast<std::size_t>(n)); };
+  hooks.started = [&](double seconds) { estimate_work(s, seconds); };
   if (history) {
     for (const auto& n : variable_layout(s).names) buffer += "," + n;
     buffer += "\n";

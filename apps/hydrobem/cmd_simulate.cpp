@@ -102,6 +102,19 @@ std::string summary_json(const SimulationCase& c, const SimulationSummary& s) {
   return j.dump(2) + "\n";
 }
 
+// The run's work on stderr before it starts, when it could pass a minute: ~150 ns a node-step and ~0.5 ns a
+// wave component at each sampled point (RM1 on one thread of the development machine; an order of magnitude).
+void estimate_work(const SimulationCase& c) {
+  const double nodes = static_cast<double>(c.rotor.elements.size()) * c.azimuths, steps = static_cast<double>(step_count(c.time));
+  const double components = c.waves ? static_cast<double>(case_wave_field(c).components.size()) : 0.0;
+  const double points = c.waves && c.waves->sampling == WaveSampling::hub ? 1.0 : nodes;
+  const double seconds = steps * (nodes * 150e-9 + points * components * 0.5e-9);
+  if (seconds < 60.0) return;
+  const std::string waves = components > 0.0 ? " with " + message_number(components) + " wave components" : "";
+  std::fprintf(stderr, "hydrobem simulate: %s steps of %s nodes%s: about %s on one thread, less on more\n",
+               message_number(steps).c_str(), message_number(nodes).c_str(), waves.c_str(), duration_text(seconds).c_str());
+}
+
 int run_case(const SimulateArgs& a);
 
 // A physics limit met during the run names the case file and the key to change (exit code 2); the
@@ -119,6 +132,7 @@ int run_case(const SimulateArgs& a) {
   if (c.waves)  // a record too short for its components to hold its sea state (model.md §8)
     if (const std::string note = record_note(case_wave_field(c), c.time.duration); !note.empty())
       std::fprintf(stderr, "hydrobem simulate: warning: %s\n", note.c_str());
+  estimate_work(c);
   set_threads(a.threads);
   io::OutputFile series(a.output, "-o");
   std::optional<io::OutputFile> summary;

@@ -306,6 +306,16 @@ std::vector<BadStudy> bad_studies() {
          s["objective"] = {{"max-energy", {{"speeds_mps", "0.5:3:0.5"}, {"rated_power_W", 5e5}, {"resource", {{"weibull", {{"k", 1e308}, {"c", 2}}}}}}}};
        },
        "/objective/max-energy/resource/weibull/k", "must be <= 20 (got 1e+308)"},
+      {"multistart of 1e9 (issue 18)", [](json& s) { s["algorithm"]["multistart"] = 1000000000; }, "/algorithm/multistart",
+       "must be <= 1000 (got 1000000000) (the run's work is bounded"},
+      {"a design start of 10 000 elements (issue 18: 51 s an evaluation)",
+       [](json& s) {
+         s["start"] = {{"design", {{"tsr", 6.0}, {"blades", 3}, {"tip_radius_m", 5.0}, {"hub_radius_m", 0.5},
+                                   {"airfoils", {{{"r_over_R", 0.2}, {"file", source_path("blades/polars/naca44xx/naca4412.json")}}}},
+                                   {"elements", {{"count", 10000}, {"spacing", "cosine"}}}}}};
+         s.erase("constraints");
+       },
+       "/start/design/elements/count", "gives 10000 analysis elements: at most 1000 in a study"},
       {"multistart algorithm without its local one", [](json& s) { s["algorithm"]["name"] = "G_MLSL_LDS"; }, "/algorithm/local",
        "is required by G_MLSL_LDS"},
   };
@@ -354,6 +364,22 @@ TEST_CASE("optimize: the thesis fit with weights of 1e308 exits 2 naming the wei
   CHECK_THAT(r.err, Contains("fit.json: /objective/fit/weights/cp: must be <= 1000000 (got 1e+308) (weights are relative: "
                              "within [0, 1e6], at least one > 0, so that the objective stays finite)"));
   CHECK(hydrobem::test::dir_listing(dir) == std::vector<std::string>{"fit.json"});
+}
+
+TEST_CASE("optimize: a run that could take hours says so on stderr before it starts (issue 18)", "[cli][optimize][limits]") {
+  // 10^6 evaluations of RM1 at ~7 ms each: hours at most; a loose xtol_rel ends the run in a few evaluations.
+  const std::string dir = temp_dir("optimize-estimate");
+  json s = rm1_study();
+  s.erase("check_transients");
+  s["algorithm"]["max_evaluations"] = 1000000;
+  s["algorithm"]["xtol_rel"] = 0.1;
+  write_text(fs::path(dir) / "study.json", s.dump(2));
+  const auto r = run_cli("optimize study.json -o best.json --threads 1", dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Contains("hydrobem optimize: up to 1000000 evaluations (max_evaluations 1000000 x multistart 1) of about ") &&
+                        Contains(" each (the design and 28 finite differences on 1 threads): up to about ") &&
+                        Contains("; it stops sooner once converged\n"));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -451,11 +477,14 @@ TEST_CASE("optimize --progress on a terminal: every redraw leaves only its own t
       INFO(r.err);
       REQUIRE(r.exit_code == 0);
     }
-    REQUIRE(r.err.size() > 1);
-    CHECK(r.err.front() == '\r');
-    CHECK(r.err.back() == '\n');  // the finished line is left standing
+    // A run whose bound could pass a minute first says so, on a line of its own before any redraw.
+    std::string err = r.err;
+    if (err.rfind("hydrobem optimize: up to ", 0) == 0) err.erase(0, err.find('\n') + 1);
+    REQUIRE(err.size() > 1);
+    CHECK(err.front() == '\r');
+    CHECK(err.back() == '\n');  // the finished line is left standing
     std::size_t redraws = 0;
-    shorter += check_redraws(r.err, redraws);
+    shorter += check_redraws(err, redraws);
     CHECK(redraws >= 10);
   }
   CHECK(shorter > 0);

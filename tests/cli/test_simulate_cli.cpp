@@ -556,3 +556,24 @@ TEST_CASE("simulate cli: a run whose state goes non-finite never exits 0 with em
     CHECK(dir_listing(dir) == std::vector<std::string>{"case.json"});
   }
 }
+
+TEST_CASE("simulate cli: a run of many steps says its work on stderr before the first step (issue 18)", "[cli][simulate][limits]") {
+  // 5e6 steps of RM1's 32 x 36 nodes: ~14 min on one thread. The output's missing directory then refuses
+  // the run before any step, so the test does not wait for it.
+  const std::string dir = temp_dir("sim-estimate");
+  json c = small_case();
+  c["time"] = {{"step_s", 1e-4}, {"duration_s", 500}, {"output_every", 1000}};
+  c["mesh"] = {{"azimuths", 36}};
+  write_text(dir + "/case.json", c.dump(2));
+  const auto r = run_cli("simulate case.json -o missing/series.csv", dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("hydrobem simulate: 5000000 steps of 1152 nodes: about 14 min on one thread, less on more\n"));
+  CHECK_THAT(r.err, Contains("command line: -o: 'missing/series.csv': cannot create the output file: no such file or directory"));
+  c["time"] = {{"step_s", 1e-6}, {"duration_s", 100}};  // the issue's 10^8 steps: refused with the bound
+  write_text(dir + "/case.json", c.dump(2));
+  const auto many = run_cli("simulate case.json -o series.csv", dir);
+  CHECK(many.exit_code == 2);
+  CHECK_THAT(many.err, Contains("case.json: /time/duration_s: must be at most 1e7 steps of step_s (got 100000000 steps)"));
+  CHECK(dir_listing(dir) == std::vector<std::string>{"case.json"});
+}

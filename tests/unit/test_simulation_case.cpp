@@ -300,9 +300,22 @@ TEST_CASE("simulation case: the time step", "[io][simulation_case]") {
     CHECK_PROBLEM(path, o, "/time/duration_s", "must be a whole number of steps");
     CHECK_THAT(o.what, Contains("333.3333333"));
   }
-  SECTION("more than 1e8 steps") {
-    const auto [path, o] = load("step-many", with("/time", {{"step_s", 1e-4}, {"duration_s", 1e5}}));
-    CHECK_PROBLEM(path, o, "/time/duration_s", "at most 1e8 steps");
+  SECTION("more than 1e7 steps (issue 18: 1e8 were accepted, days of work)") {
+    auto [path, o] = load("step-many", with("/time", {{"step_s", 1e-6}, {"duration_s", 100}}));
+    CHECK_PROBLEM(path, o, "/time/duration_s", "must be at most 1e7 steps of step_s (got 100000000 steps): a bound on the run's work");
+    std::tie(path, o) = load("step-just-over", with("/time", {{"step_s", 1e-4}, {"duration_s", 1000.0001}}));
+    CHECK_PROBLEM(path, o, "/time/duration_s", "(got 10000001 steps)");
+  }
+  SECTION("more than 1e11 node-steps: RM1's 32 elements x 360 azimuths for 1e7 steps") {
+    json c = with("/time", {{"step_s", 1e-4}, {"duration_s", 1000}});
+    c["mesh"] = {{"azimuths", 360}};
+    auto [path, o] = load("node-steps", c);
+    CHECK_PROBLEM(path, o, "/time/duration_s",
+                  "the run is 10000000 steps of 11520 nodes (32 elements x 360 mesh.azimuths): at most 1e11 node-steps, hours of work");
+    c["mesh"] = {{"azimuths", 36}};  // 1.15e10 node-steps: accepted
+    std::tie(path, o) = load("node-steps-within", c);
+    INFO(problem_list(o));
+    CHECK_FALSE(o.threw);
   }
 }
 

@@ -647,6 +647,56 @@ TEST_CASE("study file: the NLopt algorithm", "[io][study_file]") {
     CHECK_PROBLEM(path, o, "/algorithm/multistart", "must be >= 1 (got 0)");
     CHECK_PROBLEM(path, o, "/algorithm/seed", "must be >= 0 (got -1)");
   }
+  SECTION("multistart of 1e9 and max_evaluations of 1e9 (issue 18: accepted, years of work)") {
+    const auto [path, o] = load("algo-work", with("/algorithm", {{"max_evaluations", 1000000000}, {"multistart", 1000000000}}));
+    CHECK_PROBLEM(path, o, "/algorithm/max_evaluations",
+                  "must be <= 1000000 (got 1000000000) (the run's work is bounded: every start runs up to max_evaluations evaluations)");
+    CHECK_PROBLEM(path, o, "/algorithm/multistart", "must be <= 1000 (got 1000000000) (the run's work is bounded");
+    const auto [edge, kept] = load("algo-work-edge", with("/algorithm", {{"max_evaluations", 1000000}, {"multistart", 1000}}));
+    INFO(problem_list(kept));
+    CHECK_FALSE(kept.threw);
+  }
+}
+
+TEST_CASE("study file: the work of one evaluation is bounded (issue 18: 10 000 elements took 51 s an evaluation)",
+          "[io][study_file][limits]") {
+  const std::string rule = "at most 1000 in a study (each evaluation solves every element at every operating point)";
+  SECTION("a design start's elements") {
+    json d = design_block();
+    d["elements"] = {{"count", 10000}, {"spacing", "cosine"}};
+    const auto [path, o] = load("work-design-elements", with("/start", {{"design", d}}));
+    CHECK_PROBLEM(path, o, "/start/design/elements/count", "gives 10000 analysis elements: " + rule);
+    CHECK(o.problems.size() == 1);
+    d["elements"] = {{"count", 1000}, {"spacing", "cosine"}};
+    const auto [edge, kept] = load("work-design-elements-edge", with("/start", {{"design", d}}));
+    INFO(problem_list(kept));
+    CHECK_FALSE(kept.threw);
+  }
+  SECTION("a start blade file's elements") {
+    const fs::path dir = study_dir("work-blade-elements");
+    json b = hydrobem::test::shipped_blade_json("rm1.json");
+    b["elements"] = {{"count", 1001}, {"spacing", "uniform"}};
+    write_text(dir / "fine.json", b.dump(2));
+    const auto [path, o] = load_in(dir, with("/start", "fine.json"));
+    CHECK_PROBLEM(path, o, "/start", "the blade file has 1001 analysis elements: " + rule);
+  }
+  SECTION("a fit table of more than 1000 rows") {
+    const fs::path dir = study_dir("work-fit-rows");
+    std::string csv = "tsr,cp\n";
+    for (int k = 1; k <= 1001; ++k) csv += std::to_string(0.05 * k) + ",0.3\n";
+    write_text(dir / "long.csv", csv);
+    const auto [path, o] = load_in(dir, with("/objective", {{"fit", {{"target", "long.csv"}}}}));
+    CHECK_PROBLEM(path, o, "/objective/fit/target", "'long.csv' has 1001 rows: at most 1000 (each evaluation solves the rotor at every row)");
+  }
+  SECTION("a power curve of more than 1000 speeds, more than 100 cavitation speeds") {
+    json s = with("/objective", {{"max-energy", {{"speeds_mps", "0.01:10.01:0.01"}, {"rated_power_W", 5e5}, {"resource", {{"rayleigh", {{"mean_mps", 1.5}}}}}}}});
+    std::vector<double> speeds;
+    for (int k = 1; k <= 101; ++k) speeds.push_back(0.01 * k);
+    s["constraints"] = {{"cavitation", {{"speeds_mps", speeds}}}};
+    const auto [path, o] = load("work-speeds", s);
+    CHECK_PROBLEM(path, o, "/objective/max-energy/speeds_mps", "lists 1001 speeds: at most 1000 (each evaluation runs the control law at every speed)");
+    CHECK_PROBLEM(path, o, "/constraints/cavitation/speeds_mps", "lists 101 speeds: at most 100");
+  }
 }
 
 TEST_CASE("study file: the fit table", "[io][study_file]") {

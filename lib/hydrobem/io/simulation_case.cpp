@@ -198,6 +198,8 @@ void read_options(JsonObject& root, BemOptions& o) {
   if (const auto v = ranged(root, "cavitation_sf", false, {1.0, 100.0})) o.cavitation_safety_factor = *v;
 }
 
+constexpr double max_steps = 1e7, max_node_steps = 1e11;  // a run of hours at ~150 ns a node-step
+
 // "time": {"step_s", "duration_s", "output_every"}; true when step and duration are valid.
 bool read_time(const json& j, TimeSettings& t, Problems& p) {
   JsonObject o(j, "/time", p);
@@ -207,7 +209,9 @@ bool read_time(const json& j, TimeSettings& t, Problems& p) {
   o.reject_unknown();
   if (!step || !duration) return false;
   const double n = *duration / *step;
-  if (n > 1e8) p.add(o.at("duration_s"), "must be at most 1e8 steps of step_s (got " + message_number(n) + " steps)");
+  // 1e7 steps of RM1's 1152 nodes take ~30 min on one thread; 1e8 were accepted silently (issue 18).
+  if (n > max_steps)
+    p.add(o.at("duration_s"), "must be at most 1e7 steps of step_s (got " + message_number(n) + " steps): a bound on the run's work");
   else if (std::fabs(n - std::round(n)) > 1e-9 * n)
     p.add(o.at("duration_s"), "must be a whole number of steps of step_s (got " + message_number(*duration) + " / " +
                                   message_number(*step) + " = " + message_number(n) + ")");
@@ -482,6 +486,15 @@ SimulationCase read_simulation_case(const std::string& path) {
       for (const Problem& w : wave_problems(s, c.env.site.water_depth.value_or(inf), current ? current->at(0.0) : 0.0))
         p.add(wave_pointer(w.where, s), w.message);
     }
+  }
+  if (blade && duration) {  // the mesh's nodes: the rotor's analysis elements x mesh.azimuths
+    const Blade& b = blade->blade;
+    const double elements = static_cast<double>(b.elements.interpolated() ? b.elements.spec.count : static_cast<int>(b.stations.size()));
+    const double nodes = elements * c.azimuths, steps = std::round(c.time.duration / c.time.step);
+    if (nodes * steps > max_node_steps)
+      p.add("/time/duration_s", "the run is " + message_number(steps) + " steps of " + message_number(nodes) + " nodes (" +
+                                    message_number(elements) + " elements x " + std::to_string(c.azimuths) + " mesh.azimuths): at most " +
+                                    "1e11 node-steps, hours of work (fewer steps, fewer azimuths or elements)");
   }
   root.reject_unknown();
   p.throw_if_any(path);

@@ -39,6 +39,12 @@ constexpr Range rpm_range{0.0, 1e5, true};
 constexpr Range pitch_deg_range{-180.0, 180.0};
 constexpr Range twist_bound_deg{-90.0, 90.0};
 constexpr Range step_range{-0.9, 1.0, true, true};  // relative steps of check_transients
+// Work limits: every evaluation solves every element at every operating point (the fit's rows, the power
+// curve's speeds, the cavitation speeds), 2n + 1 times with central differences in n variables. A study of
+// 10 000 elements took 51 s an evaluation; these keep one within seconds and a run within hours.
+constexpr std::size_t max_study_elements = 1000, max_operating_points = 1000, max_cavitation_speeds = 100;
+constexpr int max_multistart = 1000, max_evaluations_limit = 1000000;
+
 // Fit weights are relative; bounded so that the weighted squares stay finite (1e308 made the objective inf).
 constexpr Range weight_range{0.0, 1e6};
 const char* const weight_rule = " (weights are relative: within [0, 1e6], at least one > 0, so that the objective stays finite)";
@@ -370,7 +376,12 @@ std::optional<std::vector<double>> read_speeds(const json& j, const std::string&
 void read_energy(const json& j, const fs::path& dir, EnergyTarget& e, Problems& p) {
   JsonObject o(j, "/objective/max-energy", p);
   if (const json* s = o.member("speeds_mps", true))
-    if (auto v = read_speeds(*s, o.at("speeds_mps"), p)) e.speeds = std::move(*v);
+    if (auto v = read_speeds(*s, o.at("speeds_mps"), p)) {
+      if (v->size() > max_operating_points)
+        p.add(o.at("speeds_mps"), "lists " + std::to_string(v->size()) + " speeds: at most " + std::to_string(max_operating_points) +
+                                      " (each evaluation runs the control law at every speed)");
+      e.speeds = std::move(*v);
+    }
   ControlInput in;
   in.law = o.string("control", false).value_or(in.law);
   in.rated_power_W = o.number("rated_power_W", true);
@@ -401,6 +412,11 @@ void read_fit(const json& j, const fs::path& dir, FitTarget& f, Problems& p) {
   std::optional<FitTarget> table;
   if (const auto target = o.string("target", true)) {
     table = referenced(dir / *target, o.at("target"), "fit table", p, read_coefficient_table);
+    if (table && table->tsr.size() > max_operating_points) {
+      p.add(o.at("target"), "'" + *target + "' has " + std::to_string(table->tsr.size()) + " rows: at most " +
+                                std::to_string(max_operating_points) + " (each evaluation solves the rotor at every row)");
+      table.reset();
+    }
     if (table) {
       f = *table;
       f.file = *target;
@@ -485,6 +501,11 @@ void read_constraints(const json& j, Study& s, const Named& n, const std::option
     std::optional<std::vector<double>> speeds;
     if (const json* v = co.member("speeds_mps", true)) speeds = read_numbers(*v, co.at("speeds_mps"), 1, {0.0, 1e3, true}, false, "speeds (m/s)", p);
     co.reject_unknown();
+    if (speeds && speeds->size() > max_cavitation_speeds) {
+      p.add(co.at("speeds_mps"), "lists " + std::to_string(speeds->size()) + " speeds: at most " + std::to_string(max_cavitation_speeds) +
+                                     " (each adds a constraint per element and a solve per evaluation)");
+      speeds.reset();
+    }
     if (speeds) limit.speeds = std::move(*speeds);
     if (start && !s.env.site.hub_depth)
       p.add(o.at("cavitation"), "needs the hub depth below the free surface (model.md §5): set " + *start);
@@ -558,8 +579,18 @@ bool read_algorithm(const json& j, AlgorithmSettings& a, Problems& p) {
   }
   a.xtol_rel = ranged(o, "xtol_rel", false, non_negative).value_or(a.xtol_rel);
   a.ftol_rel = ranged(o, "ftol_rel", false, non_negative).value_or(a.ftol_rel);
-  a.max_evaluations = ranged_integer(o, "max_evaluations", {1.0, unbounded}).value_or(a.max_evaluations);
-  a.multistart = ranged_integer(o, "multistart", {1.0, unbounded}).value_or(a.multistart);
+  // Bounded so that a typo cannot ask for years (the messages give the bound; the run also prints its estimate).
+  const auto bounded = [&](const char* key, int hi, int fallback) {
+    const auto v = o.integer(key, false);
+    if (!v) return fallback;
+    if (const auto why = range_problem(*v, {1.0, static_cast<double>(hi)})) {
+      p.add(o.at(key), *why + " (the run's work is bounded: every start runs up to max_evaluations evaluations)");
+      return fallback;
+    }
+    return *v;
+  };
+  a.max_evaluations = bounded("max_evaluations", max_evaluations_limit, a.max_evaluations);
+  a.multistart = bounded("multistart", max_multistart, a.multistart);
   a.seed = static_cast<unsigned>(ranged_integer(o, "seed", non_negative).value_or(static_cast<int>(a.seed)));
   o.reject_unknown();
   return known;
@@ -624,6 +655,15 @@ Study read_study_file(const std::string& path) {
     if (read_start(*st, dir, s, p))
       start = st->is_string() ? "/rotor/hub_depth_m in the blade file '" + (dir / st->get<std::string>()).string() + "'"
                               : std::string("hub_depth_m in /start/design");
+  }
+  if (start) {
+    const Elements& e = s.blade.elements;
+    const std::size_t n = e.interpolated() ? static_cast<std::size_t>(e.spec.count) : s.blade.stations.size();
+    const bool design = !root.member("start", true)->is_string();
+    if (n > max_study_elements)
+      p.add(design ? (e.interpolated() ? "/start/design/elements/count" : "/start/design/stations") : "/start",
+            (design ? "gives " : "the blade file has ") + std::to_string(n) + " analysis elements: at most " +
+                std::to_string(max_study_elements) + " in a study (each evaluation solves every element at every operating point)");
   }
   const json* operating = root.member("operating", true);
   if (operating) read_operating(*operating, s.operating, p);

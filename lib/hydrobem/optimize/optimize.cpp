@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -56,8 +57,10 @@ OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks) {
     const double e0 = evaluate(s, par, u_start, 1.0).energy_MWh;
     if (e0 > 0.0) reference = e0;
   }
+  const auto t0 = std::chrono::steady_clock::now();
   out.start = evaluate(s, par, u_start, reference);
   require_finite(s, out.start, "the start design");
+  if (hooks.started) hooks.started(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 
   NloptProblem problem;
   problem.n = par.layout().size();

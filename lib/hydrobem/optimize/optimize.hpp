@@ -41,6 +41,7 @@ struct OptimizeResult {
 struct OptimizeHooks {
   std::function<void(const HistoryRow&)> history;
   std::function<void(long evaluations)> progress;
+  std::function<void(double seconds)> started;  // the start design's evaluation took this long (wall time)
 };
 
 OptimizeResult optimize(const Study& s, const OptimizeHooks& hooks = {});
