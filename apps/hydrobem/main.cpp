@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     for (const auto& c : commands)
       if (c.app->parsed()) return c.run();
   } catch (const InputError& e) {
-    for (const auto& p : e.problems())
+    for (const auto& p : e.reported())
       std::fprintf(stderr, "hydrobem: %s%s%s: %s\n", p.file.c_str(), p.where.empty() ? "" : ": ", p.where.c_str(),
                    p.message.c_str());
     return 2;

@@ -319,14 +319,15 @@ TEST_CASE("cli: import aerodyn with BlAFID beyond the --airfoils exits 2 naming 
     CHECK_THAT(r.err, Contains("blade.dat: line 13: BlAFID = 12") && Contains("9 --airfoils"));
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   }
-  SECTION("only five airfoils for ids up to 9: lines 13 to 38") {
+  SECTION("only five airfoils for ids up to 9: lines 13 to 38, the first 20 reported and the rest counted") {
     std::string five;
     for (const char* a : {"NACA6_1000", "NACA6_0864", "NACA6_0629", "NACA6_0444", "NACA6_0329"})
       five.append(" ").append(q(source_path(std::string("blades/rm1/airfoils/") + a + ".dat")));
     const auto r = run_cli("import aerodyn " + q(rm1_dat) + " --airfoils" + five + " --blades 2 --hub-radius 1 -o out.json", dir);
     CHECK(r.exit_code == 2);
-    CHECK_THAT(r.err, Contains(rm1_dat + ": line 13: BlAFID = 6") && Contains(rm1_dat + ": line 38: BlAFID = 9"));
-    CHECK_THAT(r.err, !Contains("line 12:"));
+    CHECK_THAT(r.err, Contains(rm1_dat + ": line 13: BlAFID = 6") && Contains(rm1_dat + ": line 32: BlAFID = 9"));
+    CHECK_THAT(r.err, Contains(rm1_dat + ": ... and 6 more problems (the first 20 are shown)"));
+    CHECK_THAT(r.err, !Contains("line 12:") && !Contains("line 33:"));
   }
   CHECK_FALSE(fs::exists(dir + "/out.json"));
 }

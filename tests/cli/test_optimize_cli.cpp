@@ -382,6 +382,25 @@ TEST_CASE("optimize: a run that could take hours says so on stderr before it sta
                         Contains("; it stops sooner once converged\n"));
 }
 
+TEST_CASE("optimize: a 10^5-row fit table with bad rows reports 20 of them and counts the rest (issue 18)", "[cli][optimize][errors]") {
+  const std::string dir = temp_dir("optimize-echo");
+  std::string csv = "tsr,cp,ct\n";
+  for (int k = 1; k <= 100000; ++k) csv += std::to_string(0.001 * k) + ",x,0.5\n";
+  write_text(fs::path(dir) / "big.csv", csv);
+  json s = rm1_study();
+  s["objective"] = {{"fit", {{"target", "big.csv"}}}};
+  s.erase("constraints");
+  s["variables"]["tsr"]["bounds"] = std::vector<int>(100000, 3);
+  write_text(fs::path(dir) / "study.json", s.dump(2));
+  const auto r = run_cli("optimize study.json -o best.json", dir);
+  INFO(r.err.substr(0, 4000));
+  CHECK(r.exit_code == 2);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 22);  // 20 rows, their count, the bounds
+  CHECK_THAT(r.err, Contains("big.csv: ... and 99980 more problems (the first 20 are shown)\n"));
+  CHECK_THAT(r.err, Contains("study.json: /variables/tsr/bounds: must be [lower, upper] (got [3,3,3,3,3,3,3,3, ... (99992 more elements)])\n"));
+  CHECK(r.err.size() < 3000);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Acceptance 5 (the max-energy half; no timing fails here). Each evaluation solves the 30-speed power curve 25
 // times (the objective and central differences in 12 variables), ~9 ms a curve per thread: converged

@@ -1143,3 +1143,26 @@ TEST_CASE("study file: max_local_solidity is read, needs the chord variable and 
   CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "must be > 0 (got 0)");
   CHECK_PROBLEM(path, o, "/constraints/max_local_solidity", "needs the chord variable");
 }
+
+TEST_CASE("study file: messages stay short whatever the input echoes (issue 18)", "[io][study_file][errors]") {
+  SECTION("a 10^5-row fit table with bad rows: 20 reported, the rest counted (were 99 900 lines, 10.7 MB)") {
+    const fs::path dir = study_dir("echo-fit-rows");
+    std::string csv = "tsr,cp,ct\n";
+    for (int k = 1; k <= 100000; ++k) csv += std::to_string(0.001 * k) + ",x,0.5\n";
+    write_text(dir / "big.csv", csv);
+    const auto [path, o] = load_in(dir, with("/objective", {{"fit", {{"target", "big.csv"}}}}));
+    REQUIRE(o.threw);
+    const std::string table = (dir / "big.csv").string();
+    CHECK_THAT(o.what, Contains(table + ": line 21: cp must be a finite number (got 'x')\n" + table +
+                                ": ... and 99980 more problems (the first 20 are shown)"));
+    CHECK(std::count(o.what.begin(), o.what.end(), '\n') == 20);
+    CHECK(o.what.size() < 3000);
+  }
+  SECTION("a 10^5-element bounds array: its first 8 elements and a count (was one 1.08 MB line)") {
+    std::vector<int> bounds(100000);
+    for (std::size_t k = 0; k < bounds.size(); ++k) bounds[k] = static_cast<int>(k);
+    const auto [path, o] = load("echo-bounds", with("/variables/tsr/bounds", bounds));
+    CHECK_PROBLEM(path, o, "/variables/tsr/bounds", "must be [lower, upper] (got [0,1,2,3,4,5,6,7, ... (99992 more elements)])");
+    CHECK(o.what.size() < 300);
+  }
+}

@@ -23,6 +23,9 @@ class InputError : public std::runtime_error {
 
   const std::string& file() const { return file_; }
   const std::vector<Problem>& problems() const { return problems_; }  // each with its file set
+  // The problems as reported (what() and the CLI): the first max_reported_problems of each file, then one
+  // line counting the rest, each message shortened by message_excerpt.
+  std::vector<Problem> reported() const;
 
  private:
   std::string file_;
@@ -63,5 +66,13 @@ inline void Problems::append(const InputError& e) { append(e.problems()); }
 
 // A value as the messages quote it: up to 10 significant digits ("got 1e+308").
 std::string message_number(double v);
+
+// Reports stay readable whatever the input: a 10^5-row table with bad rows printed 99 900 lines, a 10^5-element
+// array one 1 MB line (issue 18).
+inline constexpr std::size_t max_reported_problems = 20, max_message_length = 600;
+
+// text, or its head and tail around "... (N more characters) ..." when longer than `max` bytes (cut between
+// UTF-8 characters).
+std::string message_excerpt(const std::string& text, std::size_t max = max_message_length);
 
 }  // namespace hydrobem

@@ -82,7 +82,7 @@ void read_elements(const json& e, const std::string& where, Blade& b, Problems& 
     eo.reject_unknown();
     b.elements = spec;
   } else {
-    p.add(where, "must be \"stations\" or an object {\"count\", \"spacing\"} (got " + e.dump() + ")");
+    p.add(where, "must be \"stations\" or an object {\"count\", \"spacing\"} (got " + json_excerpt(e) + ")");
   }
 }
 

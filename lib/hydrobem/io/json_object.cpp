@@ -43,6 +43,20 @@ const json* JsonObject::member(const std::string& key, bool required) {
   return &*it;
 }
 
+std::string json_excerpt(const json& j) {
+  constexpr std::size_t members = 8, length = 200;
+  if (!(j.is_array() || j.is_object()) || j.size() <= members) return message_excerpt(j.dump(), length);
+  std::string s = j.is_array() ? "[" : "{";
+  std::size_t k = 0;
+  for (auto it = j.begin(); k < members; ++it, ++k) {
+    if (k) s += ',';
+    if (j.is_object()) s += json(it.key()).dump() + ':';
+    s += it->dump();
+  }
+  s += ", ... (" + std::to_string(j.size() - members) + (j.is_array() ? " more elements)]" : " more members)}");
+  return message_excerpt(s, length);
+}
+
 std::optional<double> json_number(const json& j, const std::string& where, Problems& problems) {
   if (!j.is_number()) {
     problems.add(where, "must be a number (got " + type_name(j) + ")");
@@ -65,12 +79,12 @@ std::optional<int> JsonObject::integer(const std::string& key, bool required) {
   const json* m = member(key, required);
   if (!m) return std::nullopt;
   if (!m->is_number_integer()) {
-    problems_.add(at(key), "must be an integer (got " + (m->is_number() ? m->dump() : type_name(*m)) + ")");
+    problems_.add(at(key), "must be an integer (got " + (m->is_number() ? json_excerpt(*m) : type_name(*m)) + ")");
     return std::nullopt;
   }
   const auto v = m->get<long long>();
   if (v < -1000000000LL || v > 1000000000LL) {
-    problems_.add(at(key), "is out of range (got " + m->dump() + ")");
+    problems_.add(at(key), "is out of range (got " + json_excerpt(*m) + ")");
     return std::nullopt;
   }
   return static_cast<int>(v);

@@ -38,6 +38,10 @@ class JsonObject {
   std::set<std::string> known_;
 };
 
+// A JSON value as a message quotes it: an array or object beyond 8 members shows its first 8 and counts the
+// rest ("[1,2,3,4,5,6,7,8, ... (99992 more elements)]"), and the text is cut to 200 characters.
+std::string json_excerpt(const nlohmann::json& j);
+
 // A finite number at j, or a problem at `where`.
 std::optional<double> json_number(const nlohmann::json& j, const std::string& where, Problems& problems);
 

@@ -47,7 +47,7 @@ inline std::optional<double> in_range(std::optional<double> v, const Range& r, c
 inline std::optional<std::array<double, 2>> read_pair(const nlohmann::json& j, const std::string& where, const std::string& form,
                                                       Problems& p) {
   if (!j.is_array() || j.size() != 2) {
-    p.add(where, "must be " + form + " (got " + j.dump() + ")");
+    p.add(where, "must be " + form + " (got " + json_excerpt(j) + ")");
     return std::nullopt;
   }
   const auto a = json_number(j[0], where + "/0", p), b = json_number(j[1], where + "/1", p);
@@ -76,7 +76,7 @@ std::optional<T> match(const std::string& s, Names<T> names, const std::string& 
     allowed += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + name + "\"";
     ++i;
   }
-  p.add(where, "must be " + allowed + " (got \"" + s + "\")" + note);
+  p.add(where, "must be " + allowed + " (got \"" + message_excerpt(s, 200) + "\")" + note);
   return std::nullopt;
 }
 

@@ -76,7 +76,7 @@ std::optional<Interval> read_bounds(JsonObject& o, const char* key, const Range&
 std::optional<std::vector<double>> read_numbers(const json& j, const std::string& where, std::size_t min, const Range& r,
                                                 bool increasing, const std::string& what, Problems& p) {
   if (!j.is_array() || j.size() < min) {
-    p.add(where, "must be an array of at least " + std::to_string(min) + " " + what + " (got " + j.dump() + ")");
+    p.add(where, "must be an array of at least " + std::to_string(min) + " " + what + " (got " + json_excerpt(j) + ")");
     return std::nullopt;
   }
   std::vector<double> v;
@@ -122,7 +122,7 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
   if (const json* a = o.member("airfoils", true)) {
     const std::string where = o.at("airfoils");
     if (!a->is_array() || a->empty()) {
-      p.add(where, "must be a non-empty array of {\"r_over_R\", \"file\"} (got " + a->dump() + ")");
+      p.add(where, "must be a non-empty array of {\"r_over_R\", \"file\"} (got " + json_excerpt(*a) + ")");
     } else {
       for (std::size_t i = 0; i < a->size(); ++i) {
         JsonObject ao((*a)[i], where + "/" + std::to_string(i), p);
@@ -143,7 +143,7 @@ void read_design(const json& j, const fs::path& dir, Study& s, Problems& p) {
     if (alpha->is_number()) {
       if (const auto v = json_number(*alpha, o.at("alpha_design_deg"), p)) d.alpha_design = *v * deg;
     } else if (!(alpha->is_string() && alpha->get<std::string>() == "best-ld")) {
-      p.add(o.at("alpha_design_deg"), "must be a number (deg) or \"best-ld\" (got " + alpha->dump() + ")");
+      p.add(o.at("alpha_design_deg"), "must be a number (deg) or \"best-ld\" (got " + json_excerpt(*alpha) + ")");
     }
   }
   d.stations = o.integer("stations", false).value_or(d.stations);
@@ -327,7 +327,7 @@ std::optional<Resource> read_resource(const json& j, const std::string& where, c
   const std::string forms = "{\"weibull\": {\"k\", \"c\"}}, {\"rayleigh\": {\"mean_mps\"}} or a histogram file (speed_mps,probability|hours)";
   if (j.is_string()) return referenced(dir / j.get<std::string>(), where, "resource histogram", p, read_resource_histogram);
   if (!j.is_object()) {
-    p.add(where, "must be " + forms + " (got " + j.dump() + ")");
+    p.add(where, "must be " + forms + " (got " + json_excerpt(j) + ")");
     return std::nullopt;
   }
   JsonObject o(j, where, p);
@@ -395,7 +395,7 @@ void read_energy(const json& j, const fs::path& dir, EnergyTarget& e, Problems& 
   if (const json* t = o.member("tsr_design", false)) {
     if (t->is_number()) in.tsr_design = json_number(*t, o.at("tsr_design"), p);
     else if (!(t->is_string() && t->get<std::string>() == "auto"))
-      p.add(o.at("tsr_design"), "must be a number in (0, 100) or \"auto\" (got " + t->dump() + ")");
+      p.add(o.at("tsr_design"), "must be a number in (0, 100) or \"auto\" (got " + json_excerpt(*t) + ")");
   }
   const ControlNames names = {o.at("control"), o.at("rated_power_W"), o.at("efficiency"), o.at("cut_in_mps"), o.at("cut_out_mps"),
                               o.at("rpm_range"), o.at("rpm"), o.at("pitch_range_deg"), o.at("tsr_design")};
@@ -462,11 +462,11 @@ void read_objective(const json& j, const fs::path& dir, Objective& obj, Problems
   const std::string forms = "\"max-cp\", {\"max-energy\": {...}} or {\"fit\": {...}}";
   if (j.is_string()) {
     if (j.get<std::string>() == "max-cp") obj.kind = Objective::Kind::max_cp;
-    else p.add("/objective", "must be " + forms + " (got " + j.dump() + ")");
+    else p.add("/objective", "must be " + forms + " (got " + json_excerpt(j) + ")");
     return;
   }
   if (!j.is_object()) {
-    p.add("/objective", "must be " + forms + " (got " + j.dump() + ")");
+    p.add("/objective", "must be " + forms + " (got " + json_excerpt(j) + ")");
     return;
   }
   JsonObject o(j, "/objective", p);
