@@ -538,3 +538,29 @@ TEST_CASE("cli: an output name that fits is written though its temporary's would
   CHECK(slurp(dir + "/" + name).rfind("speed_mps,tsr,rpm,", 0) == 0);
   CHECK(dir_listing(dir) == std::vector<std::string>{name});
 }
+
+// ---------------------------------------------------------------------------------------------
+// JSON text (issue 18: a repeated key passed with the last value winning; a trailing NUL passed unread)
+
+TEST_CASE("cli: a repeated key or a NUL byte in a JSON input exits 2 naming the file, pointer or line", "[cli][errors][json]") {
+  const std::string dir = temp_dir("err-json-text");
+  // The shipped current-step case with "yaw_deg" written a second time, as a typo's duplicate would be.
+  std::string c = slurp(source_path("studies/transients-rm1/cases/c_current_step.json"));
+  c = hydrobem::test::replaced(c, "\"../../../blades/rm1.json\"", "\"" + rm1 + "\"");
+  c = hydrobem::test::replaced(c, "  \"yaw_deg\": 0,\n", "  \"yaw_deg\": 0,\n  \"yaw_deg\": 80,\n");
+  write_text(dir + "/case.json", c);
+  const auto dup = run_cli("simulate case.json -o series.csv", dir);
+  INFO(dup.err);
+  CHECK(dup.exit_code == 2);
+  CHECK_THAT(dup.err, Contains("hydrobem: case.json: /yaw_deg: duplicate key 'yaw_deg' on line 15 (also on line 14): a key may "
+                               "appear once in an object\n"));
+  // RM1's blade file with a NUL byte after it.
+  write_text(dir + "/rotor.json", slurp(rm1) + std::string(1, '\0'));
+  const auto nul = run_cli("curve rotor.json --tsr 7 -o curve.csv", dir);
+  INFO(nul.err);
+  CHECK(nul.exit_code == 2);
+  const std::string text = slurp(rm1);
+  const auto last = std::count(text.begin(), text.end(), '\n') + 1;
+  CHECK_THAT(nul.err, Contains("hydrobem: rotor.json: line " + std::to_string(last) + ": a NUL byte (JSON text holds none"));
+  CHECK(dir_listing(dir) == std::vector<std::string>{"case.json", "rotor.json"});
+}

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "hydrobem/io/text.hpp"
 
@@ -121,10 +123,72 @@ void JsonObject::reject_unknown() {
       }() + ")");
 }
 
+namespace {
+
+std::string line_at(const std::string& text, std::size_t pos) {
+  return "line " + std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+}
+
+// Keys repeated within one object of (valid) JSON text, each at its pointer with both lines: nlohmann keeps
+// the last silently, so a typo's duplicate would pass. A scan of the text, which the parser does not expose.
+std::vector<Problem> duplicate_keys(const std::string& text) {
+  struct Frame {
+    bool object = false;
+    std::map<std::string, std::size_t> lines;  // key → its line
+    std::string segment;                       // the current key, or the current index of an array
+    std::size_t index = 0;
+  };
+  std::vector<Frame> stack;
+  std::vector<Problem> found;
+  bool expect_key = false;
+  std::size_t line = 1;
+  const auto pointer = [&](const std::string& key) {
+    std::string p;
+    for (std::size_t k = 0; k + 1 < stack.size(); ++k)
+      p = stack[k].object ? pointer_join(p, stack[k].segment) : p + "/" + std::to_string(stack[k].index);
+    return pointer_join(p, key);
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    else if (c == '{' || c == '[') {
+      stack.push_back({c == '{', {}, {}, 0});
+      expect_key = c == '{';
+    } else if ((c == '}' || c == ']') && !stack.empty()) stack.pop_back();
+    else if (c == ',' && !stack.empty()) {
+      if (stack.back().object) expect_key = true;
+      else ++stack.back().index;
+    } else if (c == '"') {
+      std::size_t j = i + 1;
+      while (j < text.size() && text[j] != '"') j += text[j] == '\\' ? 2 : 1;
+      if (expect_key && !stack.empty() && stack.back().object) {
+        const std::string key = json::parse(text.substr(i, j - i + 1)).get<std::string>();  // escapes decoded
+        Frame& f = stack.back();
+        if (const auto it = f.lines.find(key); it != f.lines.end())
+          found.push_back({pointer(key), "duplicate key '" + message_excerpt(key, 200) + "' on line " + std::to_string(line) +
+                                             " (also on line " + std::to_string(it->second) + "): a key may appear once in an object",
+                           {}});
+        else f.lines.emplace(key, line);
+        f.segment = key;
+        expect_key = false;
+      }
+      i = j;
+    }
+  }
+  return found;
+}
+
+}  // namespace
+
 json parse_json_file(const std::string& path) {
   const std::string text = read_text_file(path);
+  // nlohmann ends its input at a NUL byte, so a NUL and whatever follows it would pass unread.
+  if (const auto nul = text.find('\0'); nul != std::string::npos)
+    throw InputError(path, line_at(text, nul), "a NUL byte (JSON text holds none: a binary file, or one padded or cut short)");
   try {
-    return json::parse(text);
+    json j = json::parse(text);
+    if (auto repeated = duplicate_keys(text); !repeated.empty()) throw InputError(path, std::move(repeated));
+    return j;
   } catch (const json::parse_error& e) {
     // Byte offset → line:column for the message.
     std::size_t line = 1, col = 1;
