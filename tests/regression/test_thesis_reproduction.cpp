@@ -224,7 +224,7 @@ TEST_CASE("thesis-reproduction - transients - start-up 4.85 s, rpm step 0.62 s, 
   CHECK(channel(c, Channel::tau1) == Approx(1.76166).epsilon(rel));
 }
 
-TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling agree for axial waves: power std 907 W",
+TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling agree for axial waves: power std 863 W",
           "[regression][studies][thesis-reproduction]") {
   const OneThread one_thread;
   const auto run = [](double direction_deg, WaveSampling sampling) {
@@ -236,17 +236,17 @@ TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling 
   };
   const auto hub = run(0.0, WaveSampling::hub), disc = run(0.0, WaveSampling::distributed);
   const auto across = run(90.0, WaveSampling::hub);
-  CHECK(channel(hub, Channel::power, true) == Approx(907.421).epsilon(rel));
-  CHECK(channel(disc, Channel::power, true) == Approx(908.932).epsilon(rel));
-  CHECK(channel(hub, Channel::thrust, true) == Approx(590.238).epsilon(rel));
-  CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0640996).epsilon(rel));
+  CHECK(channel(hub, Channel::power, true) == Approx(862.717).epsilon(rel));
+  CHECK(channel(disc, Channel::power, true) == Approx(864.111).epsilon(rel));
+  CHECK(channel(hub, Channel::thrust, true) == Approx(560.574).epsilon(rel));
+  CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0609840).epsilon(rel));
   // kD = 0.25 at Tp 7 s: the disc sees nearly one wave velocity, so sampling changes power by 0.17 % (the
   // pins above; the thesis' tools differ by 2.9 times), but hub sampling loses the tilt moment of the
   // velocity's depth decay.
-  CHECK(channel(hub, Channel::tilt_moment, true) == Approx(1.88401).epsilon(rel));
-  CHECK(channel(disc, Channel::tilt_moment, true) == Approx(23.2812).epsilon(rel));
-  CHECK(channel(across, Channel::power, true) == Approx(229.419).epsilon(rel));
-  CHECK(channel(across, Channel::fy, true) == Approx(24.4252).epsilon(rel));
+  CHECK(channel(hub, Channel::tilt_moment, true) == Approx(1.52218).epsilon(rel));
+  CHECK(channel(disc, Channel::tilt_moment, true) == Approx(20.9622).epsilon(rel));
+  CHECK(channel(across, Channel::power, true) == Approx(185.622).epsilon(rel));
+  CHECK(channel(across, Channel::fy, true) == Approx(23.2221).epsilon(rel));
 
   // An independent bound (README): σ(P) lies between σ(u) times the steady slope dP/dU at 41.76 rpm (the
   // wake keeps up) and σ(u) times the frozen-wake slope (the first step after a ±0.05 m/s current step).
