@@ -191,7 +191,8 @@ def waves():
               "hydrobem_distributed_std", "hub_over_orcaflex", "distributed_over_matlab"]
     write_csv("waves.csv", header, rows)
     hub0 = runs[(0, "hub")]
-    md = ("### Waves (Table 6): standard deviations over 60–660 s\n\n"
+    t0, t1 = load_json(os.path.join(HERE, "cases", "waves.json"))["summary"]["window_s"]
+    md = (f"### Waves (Table 6): standard deviations over {t0:g}–{t1:g} s\n\n"
           + markdown(header, [[r[0], CHANNEL_LABEL[r[1]]] + r[2:] for r in rows]))
     variants = []
     for d in (0, 90):

@@ -3,7 +3,8 @@
 # 40 frequencies x 10 directions, spreading exponent 24) on RM1 (D = 20 m, hub 20 m deep in 50 m of water,
 # 2 m/s, TSR 7 at a fixed 13.37 rpm), waves along the current (0 deg) and across it (90 deg), with the wave
 # kinematics at every node and element ("distributed") and at the hub only ("hub", the thesis' OrcaFlex
-# coupling); then the axial case at Tp 5, 10 and 14 s. 600 s after a 60 s start-up each. See README.md.
+# coupling); then the axial case at Tp 5, 10 and 14 s. 1800 s after a 60 s start-up each (long enough at
+# Tp 7 s for every pair of the 400 wave components to beat at least once, model.md §8). See README.md.
 #
 # Uses build/bin/hydrobem (built with ./bootstrap.sh build when missing); HYDROBEM_THREADS=N (default 2).
 set -euo pipefail
@@ -35,7 +36,7 @@ for tp in 5 10 14; do
   for s in distributed hub; do variant "dir0_${s}_tp${tp}" 0 "$s" "$tp"; done
 done
 # The sea state at the hub and at the top of the disc, without a rotor (realised Hs and Tp on stderr).
-"$hb" waves "$scratch/dir0_distributed_tp7.json" --point 0,0,-20 --point 0,0,-10 --duration 660 --step 0.1 \
+"$hb" waves "$scratch/dir0_distributed_tp7.json" --point 0,0,-20 --point 0,0,-10 --duration 1860 --step 0.1 \
   -o "$scratch/kinematics.csv" 2> "$out/realised_sea_state.txt"
 # Power over 100 s of the window, for the plot.
 python3 - "$scratch" "$out" <<'PY'

@@ -224,7 +224,7 @@ TEST_CASE("thesis-reproduction - transients - start-up 4.85 s, rpm step 0.62 s, 
   CHECK(channel(c, Channel::tau1) == Approx(1.76166).epsilon(rel));
 }
 
-TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling agree for axial waves: power std 863 W",
+TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling agree for axial waves: power std 1041 W",
           "[regression][studies][thesis-reproduction]") {
   const OneThread one_thread;
   const auto run = [](double direction_deg, WaveSampling sampling) {
@@ -236,17 +236,22 @@ TEST_CASE("thesis-reproduction - waves (Table 6) - hub and distributed sampling 
   };
   const auto hub = run(0.0, WaveSampling::hub), disc = run(0.0, WaveSampling::distributed);
   const auto across = run(90.0, WaveSampling::hub);
-  CHECK(channel(hub, Channel::power, true) == Approx(862.717).epsilon(rel));
-  CHECK(channel(disc, Channel::power, true) == Approx(864.111).epsilon(rel));
-  CHECK(channel(hub, Channel::thrust, true) == Approx(560.574).epsilon(rel));
-  CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0609840).epsilon(rel));
-  // kD = 0.25 at Tp 7 s: the disc sees nearly one wave velocity, so sampling changes power by 0.17 % (the
+  CHECK(channel(hub, Channel::power, true) == Approx(1041.251).epsilon(rel));
+  CHECK(channel(disc, Channel::power, true) == Approx(1042.955).epsilon(rel));
+  CHECK(channel(hub, Channel::thrust, true) == Approx(676.201).epsilon(rel));
+  CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0734643).epsilon(rel));
+  // The 1800 s record holds its sea state (README, issue 17's ergodic records): Hs and σ(u) at the hub within
+  // 3 % of the sea state's 2 m and of linear theory's 0.0748 m/s (summarize.py's quadrature, which
+  // tests/unit/test_waves.cpp checks); over the old 600 s window this seed's σ(u) was 18.5 % low.
+  CHECK(4.0 * channel(hub, Channel::surface_elevation_hub, true) == Approx(2.0).epsilon(0.03));
+  CHECK(channel(hub, Channel::wave_u_hub, true) == Approx(0.0748).epsilon(0.03));
+  // kD = 0.25 at Tp 7 s: the disc sees nearly one wave velocity, so sampling changes power by 0.16 % (the
   // pins above; the thesis' tools differ by 2.9 times), but hub sampling loses the tilt moment of the
   // velocity's depth decay.
-  CHECK(channel(hub, Channel::tilt_moment, true) == Approx(1.52218).epsilon(rel));
-  CHECK(channel(disc, Channel::tilt_moment, true) == Approx(20.9622).epsilon(rel));
-  CHECK(channel(across, Channel::power, true) == Approx(185.622).epsilon(rel));
-  CHECK(channel(across, Channel::fy, true) == Approx(23.2221).epsilon(rel));
+  CHECK(channel(hub, Channel::tilt_moment, true) == Approx(1.61072).epsilon(rel));
+  CHECK(channel(disc, Channel::tilt_moment, true) == Approx(25.2476).epsilon(rel));
+  CHECK(channel(across, Channel::power, true) == Approx(193.527).epsilon(rel));
+  CHECK(channel(across, Channel::fy, true) == Approx(28.0616).epsilon(rel));
 
   // An independent bound (README): σ(P) lies between σ(u) times the steady slope dP/dU at 41.76 rpm (the
   // wake keeps up) and σ(u) times the frozen-wake slope (the first step after a ±0.05 m/s current step).
