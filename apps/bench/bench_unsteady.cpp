@@ -5,6 +5,7 @@
 //   hydrobem-bench-unsteady --duration 600 --threads 2
 // `--waves 0|90` adds issue 9's study sea state (JONSWAP Hs 2 m, Tp 7 s, 40 frequencies × 10 directions,
 // spreading exponent 24, towards 0° or 90°) with distributed sampling; `--sampling hub` samples the hub.
+// `--high-induction buhl|spera|none` picks the §7 item 10 correction (default buhl, as case files).
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   double step = 0.01;
   double waves = -1.0;  // direction (deg); negative: no waves
   bool hub = false;
+  HighInduction correction = HighInduction::buhl;  // the case files' default (model.md §7 item 10)
   for (int k = 1; k + 1 < argc; k += 2) {
     if (!std::strcmp(argv[k], "--duration")) duration = std::atof(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--threads")) threads = std::atoi(argv[k + 1]);
@@ -32,6 +34,10 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[k], "--step")) step = std::atof(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--waves")) waves = std::atof(argv[k + 1]);
     else if (!std::strcmp(argv[k], "--sampling")) hub = !std::strcmp(argv[k + 1], "hub");
+    else if (!std::strcmp(argv[k], "--high-induction"))
+      correction = !std::strcmp(argv[k + 1], "spera") ? HighInduction::spera
+                   : !std::strcmp(argv[k + 1], "none") ? HighInduction::none
+                                                       : HighInduction::buhl;
   }
   omp_set_num_threads(threads);
   const io::BladeFile bf = io::read_blade_file(std::string(HYDROBEM_SOURCE_DIR) + "/blades/rm1.json");
@@ -39,7 +45,7 @@ int main(int argc, char** argv) {
   c.rotor = make_rotor(bf.blade);
   c.env.fluid = bf.fluid;
   c.env.site = bf.site;
-  c.options.high_induction = HighInduction::spera;
+  c.options.high_induction = correction;
   c.time = {step, duration, 10};
   c.azimuths = azimuths;
   c.current_speed = Schedule::constant(2.0);
