@@ -87,7 +87,8 @@ struct Bins {
 int sub_bins(const WaveSettings& s) { return std::max(s.frequencies, 1) * std::max(s.directions, 1); }
 
 Bins frequency_bins(const WaveSettings& s, int n) {
-  const auto [lo, hi] = frequency_range(s);
+  const std::array<double, 2> range = frequency_range(s);
+  const double lo = range[0], hi = range[1];  // not a structured binding: the lambdas below capture them
   Bins b;
   if (s.spacing == FrequencySpacing::uniform) {
     for (int i = 0; i <= n; ++i) b.edge.push_back(i == n ? hi : lo + (hi - lo) * i / n);

@@ -21,6 +21,38 @@ namespace hydrobem::io {
 
 namespace fs = std::filesystem;
 
+// Columns are located by the dashed line under the header (XFoil writes fixed-width fields) and named by
+// the header.
+std::vector<XfoilRow> parse_polar_save(const std::string& text) {
+  const auto lines = split_lines(text);
+  std::size_t dash = lines.size();
+  for (std::size_t i = 1; i < lines.size() && dash == lines.size(); ++i)
+    if (lines[i].find("------") != std::string::npos && lines[i].find_first_not_of(" -") == std::string::npos) dash = i;
+  if (dash == lines.size()) return {};
+  std::vector<std::size_t> ends;  // last column of each dash group
+  for (std::size_t c = 0; c < lines[dash].size(); ++c)
+    if (lines[dash][c] == '-' && (c + 1 == lines[dash].size() || lines[dash][c + 1] != '-')) ends.push_back(c);
+  const auto names = tokens(lines[dash - 1]);
+  if (names.size() != ends.size()) throw std::runtime_error("xfoil: unexpected polar file header: " + lines[dash - 1]);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t j = 0; j < names.size(); ++j) col[lower(names[j])] = j;
+  for (const char* need : {"alpha", "cl", "cd", "cm", "cpmin"})
+    if (!col.count(need)) throw std::runtime_error(std::string("xfoil: polar file has no ") + need + " column");
+  std::vector<XfoilRow> rows;
+  for (std::size_t i = dash + 1; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    const auto field = [&](const char* name) -> std::optional<double> {
+      const std::size_t j = col.at(name), from = j == 0 ? 0 : ends[j - 1] + 1;
+      if (from >= l.size()) return std::nullopt;
+      const auto t = tokens(std::string_view(l).substr(from, ends[j] + 1 - from));
+      return t.size() == 1 ? parse_number(t[0]) : std::nullopt;
+    };
+    const auto a = field("alpha"), cl = field("cl"), cd = field("cd"), cm = field("cm"), cp = field("cpmin");
+    if (a && cl && cd && cm && cp && *cd > 0.0) rows.push_back({*a, *cl, *cd, *cm, *cp});
+  }
+  return rows;
+}
+
 namespace {
 
 std::string num(double v) {
@@ -53,42 +85,6 @@ struct Segment {
   std::vector<double> alpha_deg;
 };
 
-struct Row {
-  double alpha, cl, cd, cm, cp_min;
-};
-
-// The rows of an XFoil polar save file. Columns are located by the dashed line under the header
-// (XFoil writes fixed-width fields) and named by the header; rows that do not parse are skipped.
-std::vector<Row> parse_polar_save(const std::string& text) {
-  const auto lines = split_lines(text);
-  std::size_t dash = lines.size();
-  for (std::size_t i = 1; i < lines.size() && dash == lines.size(); ++i)
-    if (lines[i].find("------") != std::string::npos && lines[i].find_first_not_of(" -") == std::string::npos) dash = i;
-  if (dash == lines.size()) return {};
-  std::vector<std::size_t> ends;  // last column of each dash group
-  for (std::size_t c = 0; c < lines[dash].size(); ++c)
-    if (lines[dash][c] == '-' && (c + 1 == lines[dash].size() || lines[dash][c + 1] != '-')) ends.push_back(c);
-  const auto names = tokens(lines[dash - 1]);
-  if (names.size() != ends.size()) throw std::runtime_error("xfoil: unexpected polar file header: " + lines[dash - 1]);
-  std::map<std::string, std::size_t> col;
-  for (std::size_t j = 0; j < names.size(); ++j) col[lower(names[j])] = j;
-  for (const char* need : {"alpha", "cl", "cd", "cm", "cpmin"})
-    if (!col.count(need)) throw std::runtime_error(std::string("xfoil: polar file has no ") + need + " column");
-  std::vector<Row> rows;
-  for (std::size_t i = dash + 1; i < lines.size(); ++i) {
-    const std::string& l = lines[i];
-    const auto field = [&](const char* name) -> std::optional<double> {
-      const std::size_t j = col.at(name), from = j == 0 ? 0 : ends[j - 1] + 1;
-      if (from >= l.size()) return std::nullopt;
-      const auto t = tokens(std::string_view(l).substr(from, ends[j] + 1 - from));
-      return t.size() == 1 ? parse_number(t[0]) : std::nullopt;
-    };
-    const auto a = field("alpha"), cl = field("cl"), cd = field("cd"), cm = field("cm"), cp = field("cpmin");
-    if (a && cl && cd && cm && cp && *cd > 0.0) rows.push_back({*a, *cl, *cd, *cm, *cp});
-  }
-  return rows;
-}
-
 // What a missing or broken X display looks like in XFoil's log, as the cause and the command that
 // fixes it; "" when the log shows none. Debian's XFoil draws with X11 even headless: PPAR opens a window
 // and its core fonts, which a minimal Xvfb does not have without xfonts-base.
@@ -119,11 +115,11 @@ std::atomic<int> display_counter{0};
 // floating-point exceptions) the segments after the one that was running go to a fresh process.
 // Returns the rows of each segment; `log` receives the last process's output. Running out of time is
 // an error unless `timed_out` is given: it is then set, and the segments not reached give no rows.
-std::vector<std::vector<Row>> run_segments(const XfoilRequest& rq, const std::string& airfoil_cmd,
+std::vector<std::vector<XfoilRow>> run_segments(const XfoilRequest& rq, const std::string& airfoil_cmd,
                                            const std::string& airfoil_file, const std::vector<Segment>& segs,
                                            std::string& log, std::string& version, bool* timed_out = nullptr) {
   const std::string xfoil = find_on_path("xfoil"), xvfb = find_on_path("xvfb-run");
-  std::vector<std::vector<Row>> out(segs.size());
+  std::vector<std::vector<XfoilRow>> out(segs.size());
   std::size_t first = 0;
   int xvfb_failures = 0, crashes = 0;
   while (first < segs.size()) {
@@ -282,7 +278,7 @@ namespace {
 // The requested grid in degrees, what has converged so far, and how to reach a missing point.
 struct Grid {
   std::vector<double> deg;
-  std::vector<std::optional<Row>> got;
+  std::vector<std::optional<XfoilRow>> got;
 
   // The requested angle that XFoil's three-decimal α denotes, if any.
   std::optional<std::size_t> index(double a) const {
@@ -290,7 +286,7 @@ struct Grid {
     if (it != deg.end() && std::fabs(*it - a) <= 6e-4) return static_cast<std::size_t>(it - deg.begin());
     return std::nullopt;
   }
-  void collect(const std::vector<std::vector<Row>>& segments) {  // the first converged value wins
+  void collect(const std::vector<std::vector<XfoilRow>>& segments) {  // the first converged value wins
     for (const auto& seg : segments)
       for (const auto& r : seg)
         if (const auto i = index(r.alpha); i && !got[*i]) got[*i] = r;

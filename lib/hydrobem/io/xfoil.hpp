@@ -37,6 +37,15 @@ std::vector<Problem> validate(const XfoilRequest& request);
 // The same with the Reynolds numbers of `re` (each in range, none twice) in place of request.re.
 std::vector<Problem> validate(const XfoilRequest& request, const std::vector<double>& re);
 
+// One point of an XFoil polar save file (PACC): α in degrees, as XFoil writes it.
+struct XfoilRow {
+  double alpha, cl, cd, cm, cp_min;
+};
+
+// The rows of a polar save file; rows that do not parse (or have cd <= 0) are skipped. std::runtime_error
+// ("xfoil: ...") when the header is not XFoil's.
+std::vector<XfoilRow> parse_polar_save(const std::string& text);
+
 // A NACA four-digit designation XFoil's NACA command can build ("4415", "0012"; not "4015", "4400").
 bool valid_naca4(const std::string& digits);
 

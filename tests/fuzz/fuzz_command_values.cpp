@@ -1,0 +1,22 @@
+// The values a command line gives: lists and ranges (--tsr 0.5:12:0.1) and current profiles
+// (--shear power:7). Each says its problem in the result rather than throwing.
+#include "harness.hpp"
+#include "hydrobem/io/profile_spec.hpp"
+#include "hydrobem/io/value_list.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace hydrobem;
+  return fuzz::run_text(data, size, [](const std::string& text) {
+    const io::ValueList list = io::parse_value_list(text);
+    if (list.problem.empty()) {
+      if (list.values.empty()) fuzz::finding("a value list with neither values nor a problem");
+      fuzz::require_finite(list.values, "list value");
+      if (list.values.size() > 10'000'000) fuzz::finding("more than 10^7 values");
+    }
+    const io::ProfileSpec spec = io::parse_profile_spec(text);
+    if (spec.problem.empty()) {
+      fuzz::require_finite(spec.profile.exponent, "power-law exponent");
+      fuzz::require_finite(spec.profile.roughness_length, "roughness length");
+    }
+  });
+}
