@@ -564,3 +564,14 @@ TEST_CASE("cli: a repeated key or a NUL byte in a JSON input exits 2 naming the 
   CHECK_THAT(nul.err, Contains("hydrobem: rotor.json: line " + std::to_string(last) + ": a NUL byte (JSON text holds none"));
   CHECK(dir_listing(dir) == std::vector<std::string>{"case.json", "rotor.json"});
 }
+
+TEST_CASE("cli: a device or a directory as the blade file exits 2 at once naming it, nothing written", "[cli][errors][file_access]") {
+  const std::string dir = temp_dir("cli-device");
+  const auto zero = run_cli("curve /dev/zero --tsr 5 -o out.csv", dir);  // was read until memory ran out
+  CHECK(zero.exit_code == 2);
+  CHECK_THAT(zero.err, Contains("/dev/zero: is not a regular file"));
+  const auto directory = run_cli("curve . --tsr 5 -o out.csv", dir);
+  CHECK(directory.exit_code == 2);
+  CHECK_THAT(directory.err, Contains(".: is a directory, not a file"));
+  CHECK(!std::filesystem::exists(dir + "/out.csv"));
+}

@@ -3,8 +3,11 @@
 // the file, the pointer and the system's limit (it was a std::filesystem error, exit code 1); so is an
 // input or output file given by its own long path.
 #include <catch2/catch.hpp>
+#include <sys/stat.h>
 
 #include <filesystem>
+#include <fstream>
+#include <thread>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -147,4 +150,26 @@ TEST_CASE("file access: an output file's long name is refused naming its option,
   }
   CHECK(hydrobem::test::slurp(fits) == "x\n");
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 1);
+}
+
+// Found by reading the readers for the fuzz targets: /dev/zero as an input was read until memory ran out,
+// a directory read as empty text ("invalid JSON ... unexpected end of input").
+TEST_CASE("file access: a device or a directory given as an input is refused at once, a pipe is read", "[io][file_access]") {
+  const Outcome device = capture([] { hydrobem::io::read_text_file("/dev/zero"); });
+  REQUIRE(device.threw);
+  CHECK(device.file == "/dev/zero");
+  CHECK_THAT(device.what, Contains("/dev/zero: is not a regular file (a device or a socket)"));
+
+  const fs::path dir = hydrobem::test::fresh_dir("file-access", "directory");
+  const Outcome directory = capture([&] { hydrobem::io::read_text_file(dir.string()); });
+  REQUIRE(directory.threw);
+  CHECK_THAT(directory.what, Contains(dir.string() + ": is a directory, not a file"));
+
+  // A shell's <(...) is a pipe: its bytes are read like a file's.
+  const fs::path fifo = dir / "blade.fifo";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  std::thread writer([&] { std::ofstream(fifo) << "abc\n"; });
+  const std::string text = hydrobem::io::read_text_file(fifo.string());
+  writer.join();
+  CHECK(text == "abc\n");
 }

@@ -39,7 +39,6 @@ json minimal() {
           {"current_speed_mps", 2.0}};
 }
 
-Outcome read(const fs::path& p) { return input.read(p); }
 std::pair<fs::path, Outcome> load_in(const fs::path& dir, const json& c) { return input.load_in(dir, c); }
 std::pair<fs::path, Outcome> load(const std::string& name, const json& c) { return input.load(name, c); }
 

@@ -3,8 +3,8 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/file_access.hpp"
@@ -12,15 +12,27 @@
 namespace hydrobem::io {
 
 std::string read_text_file(const std::string& path) {
+  // A device never ends (/dev/zero read until memory ran out) and a directory reads as empty text: refuse
+  // both; a pipe (a shell's <(...)) is read, up to the size no input of hydrobem's comes near.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(st)) throw InputError(path, "", "is a directory, not a file");
+  if (std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) && !std::filesystem::is_fifo(st))
+    throw InputError(path, "", "is not a regular file (a device or a socket): inputs are files or pipes");
   errno = 0;
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     const int err = errno;  // the system's reason, e.g. a name over 255 bytes
     throw InputError(path, "", "cannot open file" + (err != 0 ? ": " + refusal(path, std::error_code(err, std::generic_category())) : std::string()));
   }
-  std::ostringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
+  std::string text;
+  std::vector<char> chunk(1 << 20);
+  while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_input_bytes)
+      throw InputError(path, "", "is larger than " + std::to_string(max_input_bytes >> 20) +
+                                     " MiB: no input hydrobem reads comes near that (the wrong file?)");
+  }
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 byte-order mark
   return text;
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Plain-text helpers for the legacy readers: whole-file reading, tokenising, strict numbers.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -7,7 +8,9 @@
 
 namespace hydrobem::io {
 
-// The file's bytes; InputError (naming the file) if it cannot be opened.
+// The file's bytes (without a UTF-8 byte-order mark); InputError (naming the file) if it cannot be opened,
+// is a directory or a device, or holds more than max_input_bytes.
+inline constexpr std::size_t max_input_bytes = std::size_t{512} << 20;
 std::string read_text_file(const std::string& path);
 
 std::vector<std::string> split_lines(const std::string& text);
