@@ -48,7 +48,8 @@ Resource parse_resource(const std::string& text) {
   const std::string kind = text.substr(0, colon);
   if (colon != std::string::npos && (kind == "weibull" || kind == "rayleigh")) {
     std::vector<double> v;
-    for (const auto t : io::tokens(text.substr(colon + 1), ",")) {
+    const std::string parameters = text.substr(colon + 1);  // named: the tokens view it (ASan's use-after-scope)
+    for (const auto t : io::tokens(parameters, ",")) {
       const auto x = io::parse_number(t);
       if (!x || !(*x > 0.0)) bad("--resource", "parameters must be numbers > 0 (got '" + text + "')");
       v.push_back(*x);

@@ -104,7 +104,7 @@ std::vector<double> Parametrization::twist_values(const std::vector<double>& u) 
 }
 
 DesignPoint Parametrization::apply(const std::vector<double>& u) const {
-  DesignPoint d{start_, 0.0, 0.0};
+  DesignPoint d{start_, 0.0, 0.0, {}};
   apply(u, d);
   return d;
 }

@@ -67,9 +67,10 @@ std::vector<PolarFault> validate(const Polar& polar) {
       }
       return true;
     };
-    const bool ok = check_len(t.cl, "cl", false) & check_len(t.cd, "cd", false) & check_len(t.cm, "cm", true) &
-                    check_len(t.cp_min, "cp_min", true);
-    if (!ok) continue;
+    // Every column checked, so that each mismatch is reported, not only the first.
+    const bool cl = check_len(t.cl, "cl", false), cd = check_len(t.cd, "cd", false), cm = check_len(t.cm, "cm", true),
+               cp_min = check_len(t.cp_min, "cp_min", true);
+    if (!(cl && cd && cm && cp_min)) continue;
     for (std::size_t i = 0; i < t.alpha.size(); ++i) {
       const int row = static_cast<int>(i);
       if (!std::isfinite(t.alpha[i])) faults.push_back({it, row, "alpha_deg", "must be finite"});
