@@ -36,7 +36,7 @@ if(HYDROBEM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(NOT HYDROBEM_SANITIZE STREQUAL "")
-  add_compile_options(-fsanitize=${HYDROBEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=${HYDROBEM_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${HYDROBEM_SANITIZE})
 endif()
 

@@ -5,12 +5,18 @@ target_compile_definitions(hydrobem_test_main PUBLIC
   HYDROBEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDROBEM_CLI="$<TARGET_FILE:hydrobem>")
 
+# Per test; the checking builds run several times slower (the thesis' wave test: 190 s in Release).
+set(hydrobem_test_timeout 600)
+if(NOT HYDROBEM_SANITIZE STREQUAL "")
+  set(hydrobem_test_timeout 2400)
+endif()
+
 function(hydrobem_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hydrobem_test_main hydrobem::io)
   # Passive OpenMP waits: under ctest -j2 on 2 cores, spinning barriers of one test's threads starve the
   # other test (the unsteady model synchronises every step).
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT ${hydrobem_test_timeout} ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
 
 hydrobem_test(unit_tests
