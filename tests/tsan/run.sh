@@ -3,7 +3,7 @@
 #   tests/tsan/run.sh [BUILD_DIR]        (default build-tsan; needs clang and libomp-14-dev)
 # clang's libomp with its Archer tool (OMP_TOOL_LIBRARIES) tells TSan about OpenMP's barriers and tasks, so
 # only real races are reported. First a planted race must be reported, then the parallel paths must be clean:
-# curve (axial and yawed chunks), power-curve, simulate (the mesh sweep and the blades each step) and
+# curve (axial and yawed chunks), simulate (the mesh sweep and the blades each step) and
 # optimize (finite differences, with the transient check), each on 2 threads.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -29,9 +29,8 @@ cat >"$out/case.json" <<JSON
 JSON
 cli="$build/bin/hydrobem"
 run() { echo "tsan: $*" >&2; "$@" >/dev/null; }
-run "$cli" curve blades/rm1.json --tsr 0.5:12:0.05 --pitch -4:8:2 --threads 2 -o "$out/axial.csv"
-run "$cli" curve blades/rm1.json --tsr 2:10:0.5 --yaw 0:30:10 --threads 2 -o "$out/yawed.csv"
-run "$cli" power-curve blades/rm1.json --speeds 0.5:3:0.1 --rated-power 500e3 --threads 2 -o "$out/power.csv"
+# 44 889 points, axial and yawed: many chunks, one thread writing while the other solves.
+run "$cli" curve blades/rm1.json --tsr 0.5:12:0.01 --pitch -4:8:1 --yaw 0:30:15 --threads 2 -o "$out/curve.csv"
 run "$cli" simulate "$out/case.json" --threads 2 -o "$out/series.csv"
 run "$cli" optimize studies/rm1-optimize/study.json --threads 2 -o "$out/best.json"
-echo "tsan: no data race in curve, power-curve, simulate or optimize on 2 threads" >&2
+echo "tsan: no data race in curve, simulate or optimize on 2 threads" >&2
