@@ -43,7 +43,8 @@ hydrobem_test(unit_tests
   unit/test_waves.cpp
   unit/test_file_access.cpp
   unit/test_error.cpp
-  unit/test_json_object.cpp)
+  unit/test_json_object.cpp
+  unit/test_fuzz_findings.cpp)
 hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp
   unsteady/test_wave_sampling.cpp)
 hydrobem_test(optimize_tests optimize/test_optimize.cpp)

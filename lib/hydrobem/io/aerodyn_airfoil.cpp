@@ -2,6 +2,7 @@
 // NumAlf rows) and the legacy AeroDyn v13 format (3 title lines, table count, per table 9 header lines
 // and rows up to EOT).
 #include <algorithm>
+#include <cmath>
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
@@ -98,7 +99,7 @@ ParsedPolar read_aerodyn_airfoil(const std::string& path, const std::string& tex
   const auto count = [&](const std::string& key, int lo, int hi) {
     const auto [v, at] = keyword(key);
     const auto x = parse_number(v);
-    if (!x || *x != static_cast<int>(*x) || *x < lo || *x > hi)
+    if (!x || *x < lo || *x > hi || *x != std::floor(*x))  // range first: a cast beyond int is undefined
       throw InputError(path, line_name(at), key + " must be an integer in [" + std::to_string(lo) + ", " +
                                                 std::to_string(hi) + "] (got '" + v + "')");
     return static_cast<int>(*x);
@@ -156,8 +157,8 @@ ParsedPolar read_aerodyn13_airfoil(const std::string& path, const std::string& t
   if (lines.size() < 4) throw InputError(path, line_name(lines.size()), "too short for an AeroDyn v13 airfoil file");
   const auto nt = tokens(lines[3]);
   const auto num = nt.empty() ? std::nullopt : parse_number(nt[0]);
-  if (!num || *num < 1 || *num != static_cast<int>(*num))
-    throw InputError(path, line_name(3), "expected the number of airfoil tables (an integer >= 1)");
+  if (!num || *num < 1 || *num > 1000 || *num != std::floor(*num))
+    throw InputError(path, line_name(3), "expected the number of airfoil tables (an integer in [1, 1000])");
   ParsedPolar out;
   std::vector<std::vector<int>> line_of;
   std::vector<int> table_line;
