@@ -43,35 +43,6 @@ std::array<double, 2> range(const std::string& text, const std::string& option) 
 const io::ControlNames option_names = {"--control", "--rated-power", "--efficiency", "--cut-in", "--cut-out",
                                        "--rpm-range", "--rpm", "--pitch-range", "--tsr-design"};
 
-Resource parse_resource(const std::string& text) {
-  const auto colon = text.find(':');
-  const std::string kind = text.substr(0, colon);
-  if (colon != std::string::npos && (kind == "weibull" || kind == "rayleigh")) {
-    std::vector<double> v;
-    const std::string parameters = text.substr(colon + 1);  // named: the tokens view it (ASan's use-after-scope)
-    for (const auto t : io::tokens(parameters, ",")) {
-      const auto x = io::parse_number(t);
-      if (!x || !(*x > 0.0)) bad("--resource", "parameters must be numbers > 0 (got '" + text + "')");
-      v.push_back(*x);
-    }
-    // Beyond these ranges the density under- or overflows (a NaN energy).
-    const auto within = [&](double x, double lo, double hi, const std::string& what) {
-      if (!(x >= lo && x <= hi))
-        bad("--resource", what + " must lie within [" + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(x) + ")");
-    };
-    if (kind == "weibull" && v.size() == 2) {
-      within(v[0], io::resource_shape_min, io::resource_shape_max, "the Weibull shape K");
-      within(v[1], io::resource_speed_min_mps, io::resource_speed_max_mps, "the Weibull scale C (m/s)");
-      return Resource::weibull(v[0], v[1]);
-    }
-    if (kind == "rayleigh" && v.size() == 1) {
-      within(v[0], io::resource_speed_min_mps, io::resource_speed_max_mps, "the Rayleigh mean (m/s)");
-      return Resource::rayleigh(v[0]);
-    }
-    bad("--resource", "expected weibull:K,C or rayleigh:MEAN (got '" + text + "')");
-  }
-  return io::read_resource_histogram(text);
-}
 
 // The columns of a row, in CSV order; the first 9 are always finite.
 std::vector<Column> columns() {
@@ -103,7 +74,7 @@ int run(const PowerCurveArgs& a) {
   problems.throw_if_any("command line");
   const double rpm = 2.0 * pi / 60.0;
   std::optional<Resource> resource;
-  if (a.resource) resource = parse_resource(*a.resource);
+  if (a.resource) resource = io::parse_resource_spec(*a.resource, "--resource");
   const LoadedRotor lr = a.rotor_flags.load(a.blade, a.model, a.inflow, *std::max_element(speeds.begin(), speeds.end()));
   const BemOptions& options = lr.options;
   const Environment env = a.inflow.environment(lr.file);

@@ -1,7 +1,8 @@
-// The values a command line gives: lists and ranges (--tsr 0.5:12:0.1) and current profiles
-// (--shear power:7). Each says its problem in the result rather than throwing.
+// The values a command line gives: lists and ranges (--tsr 0.5:12:0.1), current profiles (--shear power:7),
+// which say their problem in the result, and resources (--resource weibull:2,1.5), which throw InputError.
 #include "harness.hpp"
 #include "hydrobem/io/profile_spec.hpp"
+#include "hydrobem/io/resource_file.hpp"
 #include "hydrobem/io/value_list.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -17,6 +18,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (spec.problem.empty()) {
       fuzz::require_finite(spec.profile.exponent, "power-law exponent");
       fuzz::require_finite(spec.profile.roughness_length, "roughness length");
+    }
+    // Parametric resources only: any other text names a histogram file, which resource_table fuzzes.
+    if (text.rfind("weibull:", 0) == 0 || text.rfind("rayleigh:", 0) == 0) {
+      const Resource r = io::parse_resource_spec(text, "--resource");
+      fuzz::require_finite(r.shape, "Weibull shape");
+      fuzz::require_finite(r.scale, "Weibull scale");
     }
   });
 }

@@ -1,6 +1,8 @@
 #include "hydrobem/io/resource_file.hpp"
 
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/text.hpp"
@@ -46,6 +48,40 @@ Resource read_resource_histogram(const std::string& path) {
   p.throw_if_any(path);
   for (double& w : r.probability) w /= total;
   return r;
+}
+
+namespace {
+[[noreturn]] void refuse(const std::string& option, const std::string& rule) { throw InputError("command line", option, rule); }
+}  // namespace
+
+Resource parse_resource_spec(const std::string& text, const std::string& option) {
+  const auto colon = text.find(':');
+  const std::string kind = text.substr(0, colon);
+  if (colon != std::string::npos && (kind == "weibull" || kind == "rayleigh")) {
+    std::vector<double> v;
+    const std::string parameters = text.substr(colon + 1);  // named: the tokens view it (ASan's use-after-scope)
+    for (const auto t : tokens(parameters, ",")) {
+      const auto x = parse_number(t);
+      if (!x || !(*x > 0.0)) refuse(option, "parameters must be numbers > 0 (got '" + text + "')");
+      v.push_back(*x);
+    }
+    // Beyond these ranges the density under- or overflows (a NaN energy).
+    const auto within = [&](double x, double lo, double hi, const std::string& what) {
+      if (!(x >= lo && x <= hi))
+        refuse(option, what + " must lie within [" + message_number(lo) + ", " + message_number(hi) + "] (got " + message_number(x) + ")");
+    };
+    if (kind == "weibull" && v.size() == 2) {
+      within(v[0], resource_shape_min, resource_shape_max, "the Weibull shape K");
+      within(v[1], resource_speed_min_mps, resource_speed_max_mps, "the Weibull scale C (m/s)");
+      return Resource::weibull(v[0], v[1]);
+    }
+    if (kind == "rayleigh" && v.size() == 1) {
+      within(v[0], resource_speed_min_mps, resource_speed_max_mps, "the Rayleigh mean (m/s)");
+      return Resource::rayleigh(v[0]);
+    }
+    refuse(option, "expected weibull:K,C or rayleigh:MEAN (got '" + text + "')");
+  }
+  return read_resource_histogram(text);
 }
 
 }  // namespace hydrobem::io

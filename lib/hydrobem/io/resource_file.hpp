@@ -8,6 +8,10 @@ namespace hydrobem::io {
 
 Resource read_resource_histogram(const std::string& path);
 
+// A resource as a command line names it: weibull:K,C, rayleigh:MEAN or a histogram file (read as above);
+// a malformed spec or a parameter out of range is an InputError of the "command line" naming `option`.
+Resource parse_resource_spec(const std::string& spec, const std::string& option);
+
 // The ranges of a Weibull resource's shape k and scale c (m/s) and of a Rayleigh mean (m/s), in power-curve's
 // --resource and a study's resource: beyond them the density under- or overflows and the energy is NaN.
 inline constexpr double resource_shape_min = 0.1, resource_shape_max = 20.0;
