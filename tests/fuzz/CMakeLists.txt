@@ -25,3 +25,8 @@ endforeach()
 hydrobem_fuzz_target(airfoil_coordinates fuzz_airfoil_coordinates.cpp)
 hydrobem_fuzz_target(xfoil_output fuzz_xfoil_output.cpp)
 hydrobem_fuzz_target(command_values fuzz_command_values.cpp)
+
+# Every target above, for `cmake --build build-fuzz --target fuzz_targets` (the CLI is not needed).
+get_property(hydrobem_fuzz_all DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+list(FILTER hydrobem_fuzz_all INCLUDE REGEX "^fuzz_")
+add_custom_target(fuzz_targets DEPENDS ${hydrobem_fuzz_all})
