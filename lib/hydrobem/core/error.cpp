@@ -36,7 +36,7 @@ std::vector<Problem> reported_of(const std::vector<Problem>& problems) {
   std::vector<Problem> out;
   for (const auto& p : problems) {
     const std::size_t k = ++shown[p.file];
-    if (k <= max_reported_problems) out.push_back({message_excerpt(p.where, 200), message_excerpt(p.message), p.file});
+    if (k <= max_reported_problems) out.push_back({message_excerpt(p.where, max_quoted_length), message_excerpt(p.message), p.file});
     else if (k == max_reported_problems + 1)
       out.push_back({"", "... and " + std::to_string(total[p.file] - max_reported_problems) + " more problems (the first " +
                              std::to_string(max_reported_problems) + " are shown)",

@@ -69,7 +69,8 @@ std::string message_number(double v);
 
 // Reports stay readable whatever the input: a 10^5-row table with bad rows printed 99 900 lines, a 10^5-element
 // array one 1 MB line (issue 18).
-inline constexpr std::size_t max_reported_problems = 20, max_message_length = 600;
+// A quoted input (a pointer, a key, a table header, a JSON value) is cut at max_quoted_length.
+inline constexpr std::size_t max_reported_problems = 20, max_message_length = 600, max_quoted_length = 200;
 
 // text, or its head and tail around "... (N more characters) ..." when longer than `max` bytes (cut between
 // UTF-8 characters).

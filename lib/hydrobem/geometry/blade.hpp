@@ -56,6 +56,11 @@ struct Blade {
   // 3-D rotational augmentation applied to every element's polars with its own r/R and c/r (model.md §2).
   RotationalCorrection rotational_correction = RotationalCorrection::none;
   double rotational_tsr = 7.0;  // λ of the Du–Selig correction
+
+  // How many analysis elements the solvers get (make_rotor): the spec's count, else one per station.
+  std::size_t analysis_element_count() const {
+    return elements.interpolated() ? static_cast<std::size_t>(elements.spec.count) : stations.size();
+  }
 };
 
 // Every violated rule, each naming its field as a JSON pointer of the blade-file schema.

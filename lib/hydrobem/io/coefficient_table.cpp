@@ -32,7 +32,7 @@ FitTarget read_coefficient_table(const std::string& path) {
         if (col[k]) p.add(head_at, std::string("the column ") + names[k] + " appears twice");
         col[k] = i;
       }
-  const std::string got = " (got '" + message_excerpt(lines[head], 200) + "')";
+  const std::string got = " (got '" + message_excerpt(lines[head], max_quoted_length) + "')";
   if (!col[0]) p.add(head_at, "no tsr column: expected " + expected + got);
   else if (!col[1] && !col[2] && !col[3]) p.add(head_at, "no cp, ct or cq column beside tsr" + got);
   p.throw_if_any(path);
@@ -56,7 +56,7 @@ FitTarget read_coefficient_table(const std::string& path) {
       }
       const auto x = parse_number(f[*col[k]]);
       if (!x) {
-        p.add(where, std::string(names[k]) + " must be a finite number (got '" + message_excerpt(std::string(f[*col[k]]), 200) + "')");
+        p.add(where, std::string(names[k]) + " must be a finite number (got '" + message_excerpt(std::string(f[*col[k]]), max_quoted_length) + "')");
         ok = false;
         continue;
       }

@@ -46,7 +46,7 @@ const json* JsonObject::member(const std::string& key, bool required) {
 }
 
 std::string json_excerpt(const json& j) {
-  constexpr std::size_t members = 8, length = 200;
+  constexpr std::size_t members = 8, length = max_quoted_length;
   if (!(j.is_array() || j.is_object()) || j.size() <= members) return message_excerpt(j.dump(), length);
   std::string s = j.is_array() ? "[" : "{";
   std::size_t k = 0;
@@ -165,7 +165,7 @@ std::vector<Problem> duplicate_keys(const std::string& text) {
         const std::string key = json::parse(text.substr(i, j - i + 1)).get<std::string>();  // escapes decoded
         Frame& f = stack.back();
         if (const auto it = f.lines.find(key); it != f.lines.end())
-          found.push_back({pointer(key), "duplicate key '" + message_excerpt(key, 200) + "' on line " + std::to_string(line) +
+          found.push_back({pointer(key), "duplicate key '" + message_excerpt(key, max_quoted_length) + "' on line " + std::to_string(line) +
                                              " (also on line " + std::to_string(it->second) + "): a key may appear once in an object",
                            {}});
         else f.lines.emplace(key, line);
@@ -208,7 +208,7 @@ json parse_json_file(const std::string& path) {
     const auto q0 = what.find('\''), q1 = what.rfind('\'');
     if (q0 != std::string::npos && q1 > q0) {  // locate the quoted token in the text
       const auto at = text.find(what.substr(q0 + 1, q1 - q0 - 1));
-      if (at != std::string::npos) where = "line " + std::to_string(1 + std::count(text.begin(), text.begin() + at, '\n'));
+      if (at != std::string::npos) where = line_at(text, at);
     }
     throw InputError(path, where, "invalid JSON: " + what);
   }

@@ -33,11 +33,12 @@ inline std::optional<std::string> range_problem(double v, const Range& r) {
   return std::nullopt;
 }
 
-// A value checked against r at `where`; nullopt (reported) when outside.
-inline std::optional<double> in_range(std::optional<double> v, const Range& r, const std::string& where, Problems& p) {
+// A value checked against r at `where`; nullopt (reported, with `note` after the rule) when outside.
+inline std::optional<double> in_range(std::optional<double> v, const Range& r, const std::string& where, Problems& p,
+                                      const std::string& note = "") {
   if (!v) return v;
   if (const auto why = range_problem(*v, r)) {
-    p.add(where, *why);
+    p.add(where, *why + note);
     return std::nullopt;
   }
   return v;
@@ -59,9 +60,10 @@ inline std::optional<double> ranged(JsonObject& o, const char* key, bool require
   return in_range(o.number(key, required), r, o.at(key), o.problems());
 }
 
-inline std::optional<int> ranged_integer(JsonObject& o, const char* key, const Range& r, bool required = false) {
+inline std::optional<int> ranged_integer(JsonObject& o, const char* key, const Range& r, bool required = false,
+                                         const std::string& note = "") {
   const auto v = o.integer(key, required);
-  return v && in_range(*v, r, o.at(key), o.problems()) ? v : std::nullopt;
+  return v && in_range(*v, r, o.at(key), o.problems(), note) ? v : std::nullopt;
 }
 
 // One of a fixed set of names; the message lists them all. `note` explains a refusal further.
@@ -76,7 +78,7 @@ std::optional<T> match(const std::string& s, Names<T> names, const std::string& 
     allowed += std::string(i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + "\"" + name + "\"";
     ++i;
   }
-  p.add(where, "must be " + allowed + " (got \"" + message_excerpt(s, 200) + "\")" + note);
+  p.add(where, "must be " + allowed + " (got \"" + message_excerpt(s, max_quoted_length) + "\")" + note);
   return std::nullopt;
 }
 

@@ -17,6 +17,7 @@
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
 #include "hydrobem/io/spectrum_table.hpp"
+#include "hydrobem/unsteady/run.hpp"
 
 namespace hydrobem::io {
 
@@ -198,7 +199,7 @@ void read_options(JsonObject& root, BemOptions& o) {
   if (const auto v = ranged(root, "cavitation_sf", false, {1.0, 100.0})) o.cavitation_safety_factor = *v;
 }
 
-constexpr double max_steps = 1e7, max_node_steps = 1e11;  // a run of hours at ~150 ns a node-step
+constexpr double max_steps = 1e7, max_node_steps = 1e11;  // a run of hours at ~150 ns a node-step; the messages say them
 
 // "time": {"step_s", "duration_s", "output_every"}; true when step and duration are valid.
 bool read_time(const json& j, TimeSettings& t, Problems& p) {
@@ -488,9 +489,8 @@ SimulationCase read_simulation_case(const std::string& path) {
     }
   }
   if (blade && duration) {  // the mesh's nodes: the rotor's analysis elements x mesh.azimuths
-    const Blade& b = blade->blade;
-    const double elements = static_cast<double>(b.elements.interpolated() ? b.elements.spec.count : static_cast<int>(b.stations.size()));
-    const double nodes = elements * c.azimuths, steps = std::round(c.time.duration / c.time.step);
+    const double elements = static_cast<double>(blade->blade.analysis_element_count());
+    const double nodes = elements * c.azimuths, steps = static_cast<double>(step_count(c.time));
     if (nodes * steps > max_node_steps)
       p.add("/time/duration_s", "the run is " + message_number(steps) + " steps of " + message_number(nodes) + " nodes (" +
                                     message_number(elements) + " elements x " + std::to_string(c.azimuths) + " mesh.azimuths): at most " +

@@ -580,17 +580,9 @@ bool read_algorithm(const json& j, AlgorithmSettings& a, Problems& p) {
   a.xtol_rel = ranged(o, "xtol_rel", false, non_negative).value_or(a.xtol_rel);
   a.ftol_rel = ranged(o, "ftol_rel", false, non_negative).value_or(a.ftol_rel);
   // Bounded so that a typo cannot ask for years (the messages give the bound; the run also prints its estimate).
-  const auto bounded = [&](const char* key, int hi, int fallback) {
-    const auto v = o.integer(key, false);
-    if (!v) return fallback;
-    if (const auto why = range_problem(*v, {1.0, static_cast<double>(hi)})) {
-      p.add(o.at(key), *why + " (the run's work is bounded: every start runs up to max_evaluations evaluations)");
-      return fallback;
-    }
-    return *v;
-  };
-  a.max_evaluations = bounded("max_evaluations", max_evaluations_limit, a.max_evaluations);
-  a.multistart = bounded("multistart", max_multistart, a.multistart);
+  const std::string work = " (the run's work is bounded: every start runs up to max_evaluations evaluations)";
+  a.max_evaluations = ranged_integer(o, "max_evaluations", {1.0, max_evaluations_limit}, false, work).value_or(a.max_evaluations);
+  a.multistart = ranged_integer(o, "multistart", {1.0, max_multistart}, false, work).value_or(a.multistart);
   a.seed = static_cast<unsigned>(ranged_integer(o, "seed", non_negative).value_or(static_cast<int>(a.seed)));
   o.reject_unknown();
   return known;
@@ -658,7 +650,7 @@ Study read_study_file(const std::string& path) {
   }
   if (start) {
     const Elements& e = s.blade.elements;
-    const std::size_t n = e.interpolated() ? static_cast<std::size_t>(e.spec.count) : s.blade.stations.size();
+    const std::size_t n = s.blade.analysis_element_count();
     const bool design = !root.member("start", true)->is_string();
     if (n > max_study_elements)
       p.add(design ? (e.interpolated() ? "/start/design/elements/count" : "/start/design/stations") : "/start",
