@@ -1,0 +1,255 @@
+#include "hydrobem/mooring/lumped_line.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+#include <Eigen/LU>
+
+#include "hydrobem/core/rk4.hpp"
+#include "hydrobem/mooring/catenary.hpp"
+
+namespace hydrobem {
+
+using Eigen::Vector3d;
+
+LumpedLine make_lumped_line(const LineProperties& p, const Vector3d& anchor, const Fluid& fluid, const std::optional<Seabed>& seabed) {
+  LumpedLine line;
+  line.segments = p.segments;
+  line.l = p.length / p.segments;
+  line.anchor = anchor;
+  line.ea = p.ea;
+  line.ba_per_l = p.ba / line.l;
+  const double area = line_area(p), ell = line.l;
+  line.mass = p.mass_per_length * ell;
+  line.added_normal = fluid.density * area * ell * p.ca_normal;
+  line.added_tangential = fluid.density * area * ell * p.ca_tangential;
+  line.net_weight = submerged_weight(p, fluid) * ell;
+  line.drag_normal = 0.5 * fluid.density * p.cd_normal * p.diameter * ell;
+  line.drag_tangential = 0.5 * fluid.density * p.cd_tangential * pi * p.diameter * ell;
+  if (seabed) {
+    line.bed = true;
+    line.bed_depth = seabed->depth;
+    line.bed_stiffness = seabed->stiffness * p.diameter * ell;
+    line.bed_damping = seabed->damping * p.diameter * ell;
+  }
+  return line;
+}
+
+namespace {
+
+// Segment tension plus internal damping along its unit tangent q, and the scalar T + BA λ̇/l.
+struct Segment {
+  Vector3d q = Vector3d::Zero();
+  double force = 0.0;
+};
+Segment segment(const LumpedLine& line, const Vector3d& a, const Vector3d& b, const Vector3d& va, const Vector3d& vb) {
+  Segment s;
+  const Vector3d d = b - a;
+  const double length = d.norm();
+  if (!(length > 0.0)) return s;  // coincident nodes: no direction, no force
+  s.q = d / length;
+  const double tension = length > line.l ? line.ea * (length / line.l - 1.0) : 0.0;  // no compression
+  s.force = tension + line.ba_per_l * s.q.dot(vb - va);
+  return s;
+}
+
+// A node's weight, drag and seabed contact (model.md §10), `share` of a free node's (½ at the fairlead).
+Vector3d node_load(const LumpedLine& line, const Vector3d& x, const Vector3d& v, const Vector3d& tangent, const double* water,
+                   double share) {
+  Vector3d u = -v;
+  if (water) u += Vector3d(water[0], water[1], water[2]);
+  const Vector3d ut = u.dot(tangent) * tangent, un = u - ut;
+  Vector3d f = share * (line.drag_normal * un.norm() * un + line.drag_tangential * ut.norm() * ut);
+  f.z() -= share * line.net_weight;
+  if (line.bed) {
+    const double below = -line.bed_depth - x.z();
+    if (below > 0.0) f.z() += share * (line.bed_stiffness * below - line.bed_damping * v.z());
+  }
+  return f;
+}
+
+Vector3d tangent_of(const Vector3d& before, const Vector3d& after) {
+  const Vector3d d = after - before;
+  const double n = d.norm();
+  return n > 0.0 ? Vector3d(d / n) : Vector3d::Zero();
+}
+
+// Static node forces (velocities zero) of every free node into g (3 per node); returns the fairlead's load.
+FairleadLoad static_forces(const LumpedLine& line, const double* r, const Vector3d& rf, const double* water, double* g) {
+  const int n = line.free_nodes();
+  std::vector<double> zero(3 * static_cast<std::size_t>(n), 0.0);
+  // accelerations scaled back to forces: run the dynamic balance and undo each node's mass matrix
+  std::vector<double> a(3 * static_cast<std::size_t>(n));
+  const FairleadLoad load = line_accelerations(line, r, zero.data(), rf, Vector3d::Zero(), water, a.data());
+  const double alpha = line.mass + line.added_normal, beta = line.added_tangential - line.added_normal;
+  for (int k = 0; k < n; ++k) {
+    const Vector3d before = k == 0 ? line.anchor : Vector3d(r + 3 * (k - 1));
+    const Vector3d after = k == n - 1 ? rf : Vector3d(r + 3 * (k + 1));
+    const Vector3d t = tangent_of(before, after);
+    const Vector3d acc(a.data() + 3 * k);
+    const Vector3d f = alpha * acc + beta * t.dot(acc) * t;  // M a, M = α I + β t tᵀ
+    for (int c = 0; c < 3; ++c) g[3 * k + c] = f[c];
+  }
+  return load;
+}
+
+}  // namespace
+
+FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const double* v, const Vector3d& rf, const Vector3d& vf,
+                                const double* water, double* accel) {
+  const int n = line.free_nodes();
+  const auto pos = [&](int k) { return k == 0 ? line.anchor : k == n + 1 ? rf : Vector3d(r + 3 * (k - 1)); };
+  const auto vel = [&](int k) { return k == 0 ? Vector3d::Zero() : k == n + 1 ? vf : Vector3d(v + 3 * (k - 1)); };
+  // M = α I + β t tᵀ (mass, added mass normal and along the node's tangent); M⁻¹ by Sherman–Morrison.
+  const double alpha = line.mass + line.added_normal, beta = line.added_tangential - line.added_normal;
+  const double beta_ratio = beta / (alpha + beta);
+  FairleadLoad out;
+  Vector3d p_prev = line.anchor, p_cur = pos(1), v_cur = vel(1);
+  Segment below = segment(line, p_prev, p_cur, Vector3d::Zero(), v_cur);
+  out.anchor_tension = below.force;
+  for (int k = 1; k <= n; ++k) {
+    const Vector3d p_next = pos(k + 1), v_next = vel(k + 1);
+    const Segment above = segment(line, p_cur, p_next, v_cur, v_next);
+    const Vector3d t = tangent_of(p_prev, p_next);
+    const Vector3d f = above.force * above.q - below.force * below.q + node_load(line, p_cur, v_cur, t, water ? water + 3 * (k - 1) : nullptr, 1.0);
+    const Vector3d a = (f - beta_ratio * t.dot(f) * t) / alpha;
+    for (int c = 0; c < 3; ++c) accel[3 * (k - 1) + c] = a[c];
+    p_prev = p_cur, p_cur = p_next, v_cur = v_next, below = above;
+  }
+  // The fairlead node: what the top segment and the node's own half share pass to the body.
+  const Vector3d q = below.q;
+  out.fairlead_tension = below.force;
+  out.force = -below.force * q + node_load(line, rf, vf, q, water ? water + 3 * n : nullptr, 0.5);
+  const Eigen::Matrix3d qq = q * q.transpose();
+  out.mass = 0.5 * (line.mass * Eigen::Matrix3d::Identity() + line.added_normal * (Eigen::Matrix3d::Identity() - qq) + line.added_tangential * qq);
+  return out;
+}
+
+double line_energy(const LumpedLine& line, const double* r, const double* v, const Vector3d& rf, const Vector3d& vf) {
+  const int n = line.free_nodes();
+  double e = 0.0;
+  const auto node = [&](const Vector3d& x, const Vector3d& u, double share) {
+    e += share * (0.5 * line.mass * u.squaredNorm() + line.net_weight * x.z());
+    const double below = line.bed ? -line.bed_depth - x.z() : 0.0;
+    if (below > 0.0) e += share * 0.5 * line.bed_stiffness * below * below;
+  };
+  Vector3d prev = line.anchor;
+  for (int k = 0; k <= n; ++k) {
+    const Vector3d x = k < n ? Vector3d(r + 3 * k) : rf;
+    node(x, k < n ? Vector3d(v + 3 * k) : vf, k < n ? 1.0 : 0.5);
+    const double stretch = (x - prev).norm() - line.l;
+    if (stretch > 0.0) e += 0.5 * line.ea / line.l * stretch * stretch;
+    prev = x;
+  }
+  return e;
+}
+
+double line_stable_step(const LumpedLine& line) {
+  // s² + 2γ s + ω² = 0: the roots −γ ± √(γ² − ω²), complex when underdamped.
+  const auto worst = [](double gamma, double omega2) {
+    const std::complex<double> root = std::sqrt(std::complex<double>(gamma * gamma - omega2, 0.0));
+    return std::min(rk4_stable_step(-gamma + root), rk4_stable_step(-gamma - root));
+  };
+  const double mt = line.mass + line.added_tangential;
+  double h = worst(2.0 * line.ba_per_l / mt, 4.0 * line.ea / line.l / mt);
+  if (line.bed) {
+    const double mn = line.mass + line.added_normal;
+    h = std::min(h, worst(0.5 * line.bed_damping / mn, line.bed_stiffness / mn));
+  }
+  return h;
+}
+
+LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* water, std::vector<double> start) {
+  const int n = line.free_nodes();
+  const std::size_t size = 3 * static_cast<std::size_t>(n);
+  LineRest rest;
+  rest.r = std::move(start);
+  std::vector<double> g(size), trial(size), probe(size), gp(size);
+  const auto largest = [](const std::vector<double>& f) {
+    double m = 0.0;
+    for (double x : f) m = std::max(m, std::fabs(x));
+    return m;
+  };
+  rest.load = static_forces(line, rest.r.data(), rf, water, g.data());
+  rest.residual = largest(g);
+  const double tolerance = 1e-12 * line.ea + 1e-10 * (std::fabs(line.net_weight) + line.mass * 9.81);
+  // The static balance couples each node to its neighbours only: a block-tridiagonal Jacobian, its columns
+  // found three nodes at a time by finite differences, and solved by block elimination.
+  using Block = Eigen::Matrix3d;
+  std::vector<Block> lower(n), diag(n), upper(n);
+  const double delta = 1e-7 * std::max(line.l, 1.0);
+  for (int it = 0; it < 100 && !(rest.residual <= tolerance); ++it) {
+    rest.iterations = it + 1;
+    for (int colour = 0; colour < 3; ++colour)
+      for (int c = 0; c < 3; ++c) {
+        probe = rest.r;
+        for (int k = colour; k < n; k += 3) probe[3 * k + c] += delta;
+        static_forces(line, probe.data(), rf, water, gp.data());
+        for (int k = colour; k < n; k += 3)
+          for (int row = std::max(k - 1, 0); row <= std::min(k + 1, n - 1); ++row) {
+            Block& b = row == k ? diag[row] : row < k ? upper[row] : lower[row];
+            for (int i = 0; i < 3; ++i) b(i, c) = (gp[3 * row + i] - g[3 * row + i]) / delta;
+          }
+      }
+    // Slack segments carry no stiffness: a small spring keeps the blocks invertible.
+    const double floor = 1e-9 * line.ea / line.l;
+    for (int k = 0; k < n; ++k) diag[k] -= floor * Block::Identity();
+    // Block Thomas: forward elimination, back substitution, for J δ = −g.
+    std::vector<Block> cp(n);
+    std::vector<Vector3d> dp(n);
+    for (int k = 0; k < n; ++k) {
+      Block m = diag[k];
+      Vector3d rhs = -Vector3d(g.data() + 3 * k);
+      if (k > 0) {
+        m -= lower[k] * cp[k - 1];
+        rhs -= lower[k] * dp[k - 1];
+      }
+      const Eigen::PartialPivLU<Block> lu(m);
+      cp[k] = lu.solve(upper[k]);
+      dp[k] = lu.solve(rhs);
+    }
+    std::vector<Vector3d> step(n);
+    for (int k = n - 1; k >= 0; --k) step[k] = dp[k] - (k + 1 < n ? Vector3d(cp[k] * step[k + 1]) : Vector3d::Zero());
+    double scale = 1.0;
+    bool moved = false;
+    for (int tries = 0; tries < 40; ++tries, scale *= 0.5) {
+      for (int k = 0; k < n; ++k)
+        for (int c = 0; c < 3; ++c) trial[3 * k + c] = rest.r[3 * k + c] + scale * step[k][c];
+      const FairleadLoad load = static_forces(line, trial.data(), rf, water, gp.data());
+      const double r1 = largest(gp);
+      if (std::isfinite(r1) && r1 < rest.residual) {
+        rest.r.swap(trial), g.swap(gp), rest.load = load, rest.residual = r1, moved = true;
+        break;
+      }
+    }
+    if (!moved) break;
+  }
+  rest.converged = rest.residual <= tolerance;
+  return rest;
+}
+
+std::vector<double> line_start_shape(const LineProperties& p, const LumpedLine& line, const Vector3d& rf, const Fluid& fluid) {
+  const int n = line.free_nodes();
+  std::vector<double> r(3 * static_cast<std::size_t>(n));
+  const double w = submerged_weight(p, fluid);
+  const bool on_bed = line.bed && line.anchor.z() <= -line.bed_depth + 1e-9 * p.length;
+  const CatenaryLine cat{p.length, w, p.ea, on_bed};
+  const Vector3d d = rf - line.anchor, horizontal(d.x(), d.y(), 0.0);
+  const double span = horizontal.norm();
+  const Vector3d along = span > 0.0 ? Vector3d(horizontal / span) : Vector3d(1.0, 0.0, 0.0);
+  const CatenarySolution sol = w > 0.0 ? solve_catenary(cat, span, d.z()) : CatenarySolution{};
+  for (int k = 1; k <= n; ++k) {
+    Vector3d x;
+    if (sol.converged()) {
+      const Eigen::Vector2d pz = catenary_point(cat, sol, span, k * line.l);
+      x = line.anchor + pz.x() * along + Vector3d(0.0, 0.0, pz.y());
+    } else {
+      x = line.anchor + d * (static_cast<double>(k) / line.segments);
+    }
+    for (int c = 0; c < 3; ++c) r[3 * (k - 1) + c] = x[c];
+  }
+  return r;
+}
+
+}  // namespace hydrobem
