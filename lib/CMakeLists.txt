@@ -22,6 +22,7 @@ hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unste
                hydrobem/unsteady/simulation.cpp hydrobem/unsteady/wave_sampling.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)
 # Moored turbine (model.md §10): lines and the rigid body beside the rotor layers, knowing nothing of rotors.
 hydrobem_layer(mooring SOURCES hydrobem/mooring/catenary.cpp hydrobem/mooring/lumped_line.cpp DEPS hydrobem::inflow Eigen3::Eigen)
+hydrobem_layer(body SOURCES hydrobem/body/rigid_body.cpp hydrobem/body/member.cpp DEPS hydrobem::inflow Eigen3::Eigen)
 hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/algorithms.cpp
                hydrobem/optimize/parametrization.cpp hydrobem/optimize/evaluate.cpp hydrobem/optimize/nlopt_adapter.cpp
                hydrobem/optimize/optimize.cpp hydrobem/optimize/transients.cpp DEPS hydrobem::control hydrobem::unsteady NLopt::nlopt)
