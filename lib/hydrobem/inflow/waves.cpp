@@ -456,6 +456,20 @@ WaveKinematics wave_kinematics(const WaveField& f, double x, double y, double z,
   return out;
 }
 
+WaveFlow wave_flow(const WaveField& f, double x, double y, double z, double t) {
+  WaveFlow out;
+  for (const WaveComponent& c : f.components) {
+    const double theta = c.omega * t - c.k * (x * c.cos_dir + y * c.sin_dir) + c.phase;
+    const double cos_t = std::cos(theta), sin_t = std::sin(theta);
+    const DepthFactors d = depth_factors(c.k, z, f.water_depth);
+    const double speed = c.amplitude * c.sigma;
+    const double along = speed * d.horizontal * cos_t, along_rate = -speed * c.omega * d.horizontal * sin_t;
+    out.u[0] += along * c.cos_dir, out.u[1] += along * c.sin_dir, out.u[2] -= speed * d.vertical * sin_t;
+    out.a[0] += along_rate * c.cos_dir, out.a[1] += along_rate * c.sin_dir, out.a[2] -= speed * c.omega * d.vertical * cos_t;
+  }
+  return out;
+}
+
 RealisedSeaState realised_sea_state(const std::vector<double>& elevation, double dt) {
   RealisedSeaState out;
   const std::size_t n = elevation.size();

@@ -133,6 +133,14 @@ struct WaveKinematics {
 // z = 0 hold (no stretching).
 WaveKinematics wave_kinematics(const WaveField& f, double x, double y, double z, double t);
 
+// The orbital velocity and its local time derivative ∂u/∂t at a fixed point (earth frame), the fluid
+// acceleration of Morison's inertia term (model.md §10; linear waves, no convective part): along β,
+// −A σ ω f_h sin θ; up, −A σ ω f_v cos θ.
+struct WaveFlow {
+  double u[3] = {0.0, 0.0, 0.0}, a[3] = {0.0, 0.0, 0.0};
+};
+WaveFlow wave_flow(const WaveField& f, double x, double y, double z, double t);
+
 // ---- statistics of a record ----
 
 // Hs = 4 √(variance) and Tp = 2π/ω at the peak of a band-averaged periodogram of η sampled every dt: direct

@@ -39,7 +39,7 @@ void sample(const BodyMotion& m, double t, double q[6], double dq[6]) {
 
 BodyKinematics body_kinematics(const BodyMotion& m, double t) {
   BodyKinematics k;
-  if (m.kind == BodyMotion::Kind::fixed) return k;
+  if (m.kind == BodyMotion::Kind::fixed || m.kind == BodyMotion::Kind::external) return k;
   double q[6], dq[6];
   sample(m, t, q, dq);
   k.moving = true;
@@ -60,6 +60,28 @@ BodyKinematics body_kinematics(const BodyMotion& m, double t) {
   k.angular_velocity[1] = dq[4] * cr + dq[5] * cp * sr;
   k.angular_velocity[2] = -dq[4] * sr + dq[5] * cp * cr;
   return k;
+}
+
+BodyKinematics extrapolated(const BodyKinematics& k, double dt) {
+  if (!k.moving) return k;
+  BodyKinematics out = k;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) out.offset[i] += k.rotation[i][j] * k.velocity[j] * dt;
+  const double* w = k.angular_velocity;
+  const double rate = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), angle = rate * dt;
+  if (!(rate > 0.0)) return out;
+  const double u[3] = {w[0] / rate, w[1] / rate, w[2] / rate}, c = std::cos(angle), s = std::sin(angle);
+  double E[3][3];  // exp([ω]× dt) = c I + s [u]× + (1 − c) u uᵀ
+  const double ux[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) E[i][j] = (i == j ? c : 0.0) + s * ux[i][j] + (1.0 - c) * u[i] * u[j];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double sum = 0.0;
+      for (int m = 0; m < 3; ++m) sum += k.rotation[i][m] * E[m][j];
+      out.rotation[i][j] = sum;
+    }
+  return out;
 }
 
 }  // namespace hydrobem

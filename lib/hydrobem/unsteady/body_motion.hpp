@@ -24,8 +24,10 @@ struct MotionTable {
   std::array<std::vector<double>, 6> dof;  // in Dof order: m, m, m, rad, rad, rad
 };
 
+// `external`: the caller supplies the kinematics at every step (a body it integrates, model.md §10, or a
+// host program); body_kinematics() then gives the body at rest.
 struct BodyMotion {
-  enum class Kind { fixed, harmonic, table };
+  enum class Kind { fixed, harmonic, table, external };
   Kind kind = Kind::fixed;
   std::vector<HarmonicMotion> harmonics;
   MotionTable table;
@@ -41,5 +43,9 @@ struct BodyKinematics {
 };
 
 BodyKinematics body_kinematics(const BodyMotion& motion, double t);
+
+// The pose dt later at constant hub velocity and angular velocity (rotor frame): offset + R v dt and
+// R exp([ω]× dt) (Rodrigues).
+BodyKinematics extrapolated(const BodyKinematics& k, double dt);
 
 }  // namespace hydrobem

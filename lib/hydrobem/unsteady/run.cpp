@@ -87,7 +87,7 @@ void set_targets(const SimulationCase& c, EventSummary& e, std::vector<ResponseT
 
 }  // namespace
 
-SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
+SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks, InputsDriver* driver) {
   const auto wall0 = std::chrono::steady_clock::now();
   const long steps = step_count(c.time);
   const double dt = c.time.step, end = step_time(steps, dt);
@@ -113,7 +113,7 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
 
   const Parameters p = make_parameters(c);
   Workspace ws = make_workspace(p);
-  Inputs in = inputs_at(c, 0.0);
+  Inputs in = driver ? driver->start(c) : inputs_at(c, 0.0);
   State s = initial_state(p, in, ws);
   const auto record = [&](long n, const Outputs& o) {
     for (std::size_t ch = 0; ch < channel_count; ++ch) stats[ch].add(s.time, o.value[ch] / channel_info(ch).unit);
@@ -127,7 +127,8 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks) {
   Outputs out = outputs(p, in, s, ws);
   record(0, out);
   for (long n = 1; n <= steps; ++n) {
-    const Inputs next = inputs_at(c, step_time(n, dt));
+    const double t = step_time(n, dt);
+    const Inputs next = driver ? driver->next(c, in, out, t) : inputs_at(c, t);
     out = step(p, in, out, next, s, ws);
     in = next;
     record(n, out);

@@ -6,6 +6,7 @@
 
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/unsteady/case.hpp"
+#include "hydrobem/unsteady/simulation.hpp"
 #include "hydrobem/unsteady/channels.hpp"
 #include "hydrobem/unsteady/summary.hpp"
 
@@ -16,7 +17,18 @@ struct RunHooks {
   std::function<void(long done, long total)> progress;       // every few hundred steps
 };
 
-SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks = {});
+// What moves the rotor's inputs from step to step. Without one, the case's schedules and prescribed motion
+// (inputs_at); a body integrated under the rotor's loads (model.md §10) hands over its kinematics instead,
+// with the case's body motion BodyMotion::Kind::external.
+class InputsDriver {
+ public:
+  virtual ~InputsDriver() = default;
+  virtual Inputs start(const SimulationCase& c) = 0;  // at t = 0
+  // At t_next, from the inputs and the outputs (rotor loads) at the step's start.
+  virtual Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) = 0;
+};
+
+SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks = {}, InputsDriver* driver = nullptr);
 
 // Number of steps of the run, and the time of step n.
 long step_count(const TimeSettings& t);

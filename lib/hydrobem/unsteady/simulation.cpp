@@ -284,7 +284,7 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
   const long nj = static_cast<long>(p.azimuths);
 #pragma omp parallel
   {
-    if (wave_update) prepare_waves(*p.sim, p.waves, in.time, ws.waves);
+    if (wave_update) prepare_waves(*p.sim, p.waves, in, ws.waves);
     const WaveNow now = waves ? wave_now(ws.waves, in.time) : WaveNow{};
 #pragma omp for schedule(static)
     for (long jl = 0; jl < nj; ++jl) {
@@ -495,7 +495,7 @@ void blade_loop(const Parameters& p, const Inputs& in, const State& s, double om
 void blades_at(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws) {
   if (p.waves.active() && !waves_ready(ws.waves, in.time)) {
 #pragma omp parallel
-    prepare_waves(*p.sim, p.waves, in.time, ws.waves);
+    prepare_waves(*p.sim, p.waves, in, ws.waves);
   }
 #pragma omp parallel
   blade_loop(p, in, s, omega, s.mean_axial_induction, ws);

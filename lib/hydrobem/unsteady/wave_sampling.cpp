@@ -83,8 +83,12 @@ struct Pose {
   double ex[3], ey[3], ez[3];
 };
 
-Pose pose_at(const SimulationCase& c, double T) {
-  const Inputs in = inputs_at(c, T);
+// A body the caller moves step by step (BodyMotion::Kind::external) has no pose ahead of `now`: the grid's
+// later levels take it extrapolated at constant velocity and angular velocity (model.md §10; the error is
+// the body's acceleration over at most two coarse intervals against the wavelength).
+Pose pose_at(const SimulationCase& c, double T, const Inputs& now) {
+  Inputs in = inputs_at(c, T);
+  if (c.body_motion.kind == BodyMotion::Kind::external) in.body = extrapolated(now.body, T - now.time);
   const FlowAxes axes = flow_axes(in.yaw, in.tilt);
   Pose p{in.body, {}, {}, {}};
   for (int a = 0; a < 3; ++a) p.ex[a] = axes.d[a], p.ez[a] = axes.up[a];
@@ -350,6 +354,11 @@ WaveLevels make_wave_levels(const WaveSampler& s) {
 bool waves_ready(const WaveLevels& w, double t) { return covers(w.grid, t) && covers(w.hub, t); }
 
 void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, WaveLevels& w) {
+  prepare_waves(c, s, inputs_at(c, t), w);
+}
+
+void prepare_waves(const SimulationCase& c, const WaveSampler& s, const Inputs& now, WaveLevels& w) {
+  const double t = now.time;
   const double hub_depth = c.env.site.hub_depth.value_or(0.0);
   // Every thread lists the same missing levels (the rings change only in the single below).
   const long j0 = floor_index(t, w.grid.interval);
@@ -360,8 +369,8 @@ void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, Wave
                                             floor_index(t, w.hub.interval) - 2 + static_cast<long>(w.hub.level.size())));
   if (grid_missing.empty() && hub_missing.empty()) return;
   std::vector<Pose> grid_pose, hub_pose;
-  for (const auto& [slot, j] : grid_missing) grid_pose.push_back(pose_at(c, static_cast<double>(j) * w.grid.interval));
-  for (const auto& [slot, j] : hub_missing) hub_pose.push_back(pose_at(c, static_cast<double>(j) * w.hub.interval));
+  for (const auto& [slot, j] : grid_missing) grid_pose.push_back(pose_at(c, static_cast<double>(j) * w.grid.interval, now));
+  for (const auto& [slot, j] : hub_missing) hub_pose.push_back(pose_at(c, static_cast<double>(j) * w.hub.interval, now));
   const std::size_t rows = s.side, grid_items = grid_missing.size() * rows;
   const long total = static_cast<long>(grid_items + hub_missing.size());
 #pragma omp for schedule(dynamic, 1)  // rows and hub levels differ in cost; each item writes its own slots

@@ -20,6 +20,7 @@
 namespace hydrobem {
 
 struct SimulationCase;
+struct Inputs;
 
 // A point's wave velocity in the rotor frame (m/s) and dynamic pressure (Pa).
 struct WaveValue {
@@ -88,6 +89,8 @@ struct HubWave {
 bool waves_ready(const WaveLevels& w, double t);
 // Call from every thread of a team (or serially): work is shared out with orphaned `omp for` loops.
 void prepare_waves(const SimulationCase& c, const WaveSampler& s, double t, WaveLevels& w);
+// The same with the inputs at t (their time and, for a body moved by the caller, its kinematics).
+void prepare_waves(const SimulationCase& c, const WaveSampler& s, const Inputs& now, WaveLevels& w);
 
 // What every read at one time shares (computed once per thread and step): the grid's time weights and
 // the hub point's values.
