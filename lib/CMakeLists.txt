@@ -24,7 +24,7 @@ hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unste
 hydrobem_layer(mooring SOURCES hydrobem/mooring/catenary.cpp hydrobem/mooring/lumped_line.cpp DEPS hydrobem::inflow Eigen3::Eigen)
 hydrobem_layer(body SOURCES hydrobem/body/rigid_body.cpp hydrobem/body/member.cpp DEPS hydrobem::inflow Eigen3::Eigen)
 # The moored turbine's coupled loop and equilibrium, above the rotor and beside nothing (model.md §10).
-hydrobem_layer(moored SOURCES hydrobem/moored/water.cpp hydrobem/moored/dynamics.cpp
+hydrobem_layer(moored SOURCES hydrobem/moored/water.cpp hydrobem/moored/dynamics.cpp hydrobem/moored/run.cpp hydrobem/moored/equilibrium.cpp
                DEPS hydrobem::unsteady hydrobem::mooring hydrobem::body)
 hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/algorithms.cpp
                hydrobem/optimize/parametrization.cpp hydrobem/optimize/evaluate.cpp hydrobem/optimize/nlopt_adapter.cpp

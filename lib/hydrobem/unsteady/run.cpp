@@ -122,6 +122,7 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks, Input
       trackers[k + 1].add(s.time, o[Channel::thrust]);
       trackers[k + 2].add(s.time, o[Channel::rpm]);
     }
+    if (hooks.step) hooks.step(o);
     if (hooks.row && n % c.time.output_every == 0) hooks.row(o);
   };
   Outputs out = outputs(p, in, s, ws);

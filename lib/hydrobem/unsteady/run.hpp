@@ -13,6 +13,7 @@
 namespace hydrobem {
 
 struct RunHooks {
+  std::function<void(const Outputs&)> step;                  // every step, from step 0, before `row`
   std::function<void(const Outputs&)> row;                   // every time.output_every steps, from step 0
   std::function<void(long done, long total)> progress;       // every few hundred steps
 };

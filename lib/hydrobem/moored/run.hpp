@@ -1,0 +1,52 @@
+#pragma once
+// The moored turbine's run (model.md §10): the §7 time loop (simulate()) driven by the body and its lines,
+// integrated under each step's rotor and member loads; every row carries the rotor's channels and the body's.
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hydrobem/moored/dynamics.hpp"
+#include "hydrobem/unsteady/run.hpp"
+
+namespace hydrobem {
+
+// The body's and the lines' channels after the rotor's, in the series' order: CSV names with their unit
+// suffix, values in those units (degrees at the edge).
+std::vector<std::string> moored_channel_names(const MooredCase& mc);
+
+class MooredDriver final : public InputsDriver {
+ public:
+  // The body starts at `position`/`attitude` (its given start, or the equilibrium's pose).
+  MooredDriver(const MooredSystem& s, const Eigen::Vector3d& position, const Eigen::Quaterniond& attitude);
+  Inputs start(const SimulationCase& c) override;
+  Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) override;
+  // The extra channels at the state's time, the rotor's outputs `o` being those of that time.
+  std::vector<double> row(const Outputs& o);
+  const MooredState& state() const { return x_; }
+
+ private:
+  HeldLoads loads(const Outputs& o) const;  // rotor from the outputs; members and the lines' water at the state
+  const MooredSystem& s_;
+  MooredState x_;
+  Rk4Workspace w_;
+  HeldLoads held_;                 // the loads row() found, reused by the step that starts there
+  double held_time_ = std::nan("");
+};
+
+struct MooredHooks {
+  std::function<void(const Outputs&, const std::vector<double>&)> row;  // every time.output_every steps
+  std::function<void(long done, long total)> progress;
+};
+
+struct MooredSummary {
+  SimulationSummary rotor;
+  std::vector<ChannelStats> extra;  // per moored_channel_names(), over the rotor's window
+};
+
+// Starts the body from its given pose (`initial.from` equilibrium: the caller's pose via `start`).
+MooredSummary simulate_moored(const MooredCase& mc, const MooredHooks& hooks = {});
+MooredSummary simulate_moored(const MooredCase& mc, const Eigen::Vector3d& position, const Eigen::Quaterniond& attitude,
+                              const MooredHooks& hooks = {});
+
+}  // namespace hydrobem
