@@ -2,7 +2,7 @@ add_executable(hydrobem hydrobem/main.cpp hydrobem/cli_common.cpp hydrobem/cmd_c
                hydrobem/cmd_import.cpp hydrobem/cmd_power_curve.cpp hydrobem/cmd_polar.cpp
                hydrobem/cmd_polar_xfoil.cpp hydrobem/cmd_polar_tools.cpp hydrobem/table_output.cpp
                hydrobem/cmd_simulate.cpp hydrobem/cmd_waves.cpp hydrobem/cmd_design.cpp hydrobem/cmd_export.cpp
-               hydrobem/cmd_optimize.cpp)
+               hydrobem/cmd_optimize.cpp hydrobem/cmd_equilibrium.cpp)
 target_link_libraries(hydrobem PRIVATE hydrobem::io CLI11::CLI11 OpenMP::OpenMP_CXX)
 
 if(HYDROBEM_BUILD_BENCH)

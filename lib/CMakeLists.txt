@@ -36,5 +36,5 @@ hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/file_access.cpp hydro
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
                hydrobem/io/profile_spec.cpp hydrobem/io/motion_table.cpp hydrobem/io/simulation_case.cpp
                hydrobem/io/value_list.cpp hydrobem/io/control_settings.cpp hydrobem/io/coefficient_table.cpp
-               hydrobem/io/study_file.cpp hydrobem/io/spectrum_table.cpp hydrobem/io/model_switches.cpp
-               DEPS hydrobem::optimize nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)
+               hydrobem/io/study_file.cpp hydrobem/io/spectrum_table.cpp hydrobem/io/model_switches.cpp hydrobem/io/moored_blocks.cpp
+               DEPS hydrobem::optimize hydrobem::moored nlohmann_json::nlohmann_json PRIVATE_DEPS Threads::Threads)

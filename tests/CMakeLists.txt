@@ -48,8 +48,9 @@ hydrobem_test(unit_tests
 hydrobem_test(unsteady_tests unsteady/test_steady_limit.cpp unsteady/test_oye_filter.cpp unsteady/test_unsteady_model.cpp
   unsteady/test_wave_sampling.cpp)
 hydrobem_test(moored_tests moored/test_catenary.cpp moored/test_lumped_line.cpp moored/test_body.cpp
-  moored/test_dynamics.cpp)
+  moored/test_dynamics.cpp moored/test_coupled.cpp)
 target_link_libraries(moored_tests PRIVATE hydrobem::moored)
+add_dependencies(moored_tests hydrobem)
 hydrobem_test(optimize_tests optimize/test_optimize.cpp)
 target_link_libraries(optimize_tests PRIVATE OpenMP::OpenMP_CXX)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp

@@ -121,6 +121,7 @@ Command add_import(CLI::App& root);
 Command add_power_curve(CLI::App& root);
 Command add_polar(CLI::App& root);
 Command add_simulate(CLI::App& root);
+Command add_equilibrium(CLI::App& root);  // cmd_equilibrium.cpp
 Command add_design(CLI::App& root);
 Command add_export(CLI::App& root);
 Command add_optimize(CLI::App& root);

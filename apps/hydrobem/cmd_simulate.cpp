@@ -13,6 +13,8 @@
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/simulation_case.hpp"
+#include "hydrobem/moored/equilibrium.hpp"
+#include "hydrobem/moored/run.hpp"
 #include "hydrobem/unsteady/run.hpp"
 #include "hydrobem/unsteady/wave_sampling.hpp"
 
@@ -27,9 +29,11 @@ struct SimulateArgs {
   bool progress = false;
 };
 
-std::string header() {
+// The rotor's channels, then the body's and the lines' (a moored case, model.md §10).
+std::string header(const std::vector<std::string>& extra) {
   std::string h;
   for (std::size_t c = 0; c < channel_count; ++c) h += std::string(c ? "," : "") + channel_info(c).name;
+  for (const std::string& e : extra) h += "," + e;
   return h + "\n";
 }
 
@@ -79,7 +83,8 @@ nlohmann::ordered_json event(const EventSummary& e, bool free_rotor) {
   return j;
 }
 
-std::string summary_json(const SimulationCase& c, const SimulationSummary& s) {
+std::string summary_json(const SimulationCase& c, const SimulationSummary& s, const std::vector<std::string>& extra_names = {},
+                         const std::vector<ChannelStats>& extra = {}) {
   nlohmann::ordered_json j;
   j["steps"] = s.steps;
   j["step_s"] = c.time.step;
@@ -91,6 +96,9 @@ std::string summary_json(const SimulationCase& c, const SimulationSummary& s) {
     ch[channel_info(k).name] = {{"mean", number(st.mean)}, {"std", number(st.std)}, {"min", number(st.min)},
                                 {"max", number(st.max)}};
   }
+  for (std::size_t k = 0; k < extra.size(); ++k)
+    ch[extra_names[k]] = {{"mean", number(extra[k].mean)}, {"std", number(extra[k].std)}, {"min", number(extra[k].min)},
+                          {"max", number(extra[k].max)}};
   j["channels"] = ch;
   if (s.has_start_up) j["start_up"] = event(s.start_up, c.rotor_dof.has_value());
   nlohmann::ordered_json events = nlohmann::ordered_json::array();
@@ -127,20 +135,34 @@ int run(const SimulateArgs& a) {
   }
 }
 
+// The moored body's start (model.md §10): as given, or the equilibrium in the current of t = 0.
+std::pair<Eigen::Vector3d, Eigen::Quaterniond> start_pose(const MooredCase& mc) {
+  if (!mc.body) return {Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()};
+  const BodyStart& b = mc.body->start;
+  if (b.from == InitialPose::given) return {b.position, b.attitude};
+  const Equilibrium e = moored_equilibrium(mc, mc.sim.current_speed.at(0.0), case_speed_rule(mc), b.position, b.attitude);
+  if (!e.converged) throw ModelLimit("/body/initial/from", "the equilibrium at the current of t = 0 was not found (" + e.note +
+                                                               "): start from \"given\" or from a pose nearer it");
+  return {e.position, e.attitude};
+}
+
 int run_case(const SimulateArgs& a) {
-  const SimulationCase c = io::read_simulation_case(a.case_file);  // every problem before any step
+  const MooredCase mc = io::read_case(a.case_file);  // every problem before any step
+  const SimulationCase& c = mc.sim;
+  const bool moored = mc.body || mc.mooring;
   if (c.waves)  // a record too short for its components to hold its sea state (model.md §8)
     if (const std::string note = record_note(case_wave_field(c), c.time.duration); !note.empty())
       std::fprintf(stderr, "hydrobem simulate: warning: %s\n", note.c_str());
   estimate_work(c);
   set_threads(a.threads);
+  const auto [position, attitude] = start_pose(mc);
   io::OutputFile series(a.output, "-o");
   std::optional<io::OutputFile> summary;
   if (a.summary) summary.emplace(*a.summary, "--summary");
-  std::string buffer = header();
+  const std::vector<std::string> extra_names = moored ? moored_channel_names(mc) : std::vector<std::string>{};
+  std::string buffer = header(extra_names);
   Progress progress("simulate", static_cast<std::size_t>(step_count(c.time)), a.progress);
-  RunHooks hooks;
-  hooks.row = [&](const Outputs& o) {
+  const auto write_row = [&](const Outputs& o, const std::vector<double>& extra) {
     for (std::size_t k = 0; k < channel_count; ++k) {
       // Empty cells mean "unavailable" (no cp_min, no rotor inertia); any other non-finite value is a
       // failed run, never a silently empty power or rpm cell (as curve, loads and power-curve).
@@ -150,20 +172,40 @@ int run_case(const SimulateArgs& a) {
       if (k) buffer += ',';
       append_cell(buffer, o.value[k] / channel_info(k).unit);
     }
+    for (std::size_t k = 0; k < extra.size(); ++k) {
+      if (!std::isfinite(extra[k]))
+        throw std::runtime_error("internal error: non-finite " + extra_names[k] + " at t = " + message_number(o[Channel::time]) + " s");
+      buffer += ',';
+      append_cell(buffer, extra[k]);
+    }
     buffer += '\n';
     if (buffer.size() > (1u << 16)) {  // stream: memory stays flat in the run's length
       series.write(buffer);
       buffer.clear();
     }
   };
-  hooks.progress = [&](long done, long) { progress.update(static_cast<std::size_t>(done)); };
-  const SimulationSummary s = simulate(c, hooks);
+  const auto on_progress = [&](long done, long) { progress.update(static_cast<std::size_t>(done)); };
+  SimulationSummary s;
+  std::vector<ChannelStats> extra_stats;
+  if (moored) {
+    MooredHooks hooks;
+    hooks.row = write_row;
+    hooks.progress = on_progress;
+    MooredSummary ms = simulate_moored(mc, position, attitude, hooks);
+    s = std::move(ms.rotor);
+    extra_stats = std::move(ms.extra);
+  } else {
+    RunHooks hooks;
+    hooks.row = [&](const Outputs& o) { write_row(o, {}); };
+    hooks.progress = on_progress;
+    s = simulate(c, hooks);
+  }
   progress.finish();
   series.write(buffer);
   if (s.unconverged_solves > 0)
     std::fprintf(stderr, "hydrobem simulate: warning: %ld node solves did not converge (their nodes kept their last W)\n",
                  s.unconverged_solves);
-  if (summary) summary->write(summary_json(c, s));
+  if (summary) summary->write(summary_json(c, s, extra_names, extra_stats));
   series.commit();
   if (summary) summary->commit();
   return 0;

@@ -13,6 +13,7 @@
 #include "hydrobem/io/json_object.hpp"
 #include "hydrobem/io/json_rules.hpp"
 #include "hydrobem/io/model_switches.hpp"
+#include "hydrobem/io/moored_blocks.hpp"
 #include "hydrobem/io/motion_table.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/profile_spec.hpp"
@@ -407,11 +408,14 @@ std::string wave_pointer(const std::string& field, const WaveSettings& s) {
 
 }  // namespace
 
-SimulationCase read_simulation_case(const std::string& path) {
+SimulationCase read_simulation_case(const std::string& path) { return read_case(path).sim; }
+
+MooredCase read_case(const std::string& path) {
   const json j = parse_json_file(path);
   const fs::path dir = fs::path(path).parent_path();
   Problems p;
-  SimulationCase c;
+  MooredCase mc;
+  SimulationCase& c = mc.sim;
   JsonObject root(j, "", p);
   if (const auto v = root.integer("schema_version", true); v && *v != 1)
     p.add("/schema_version", "must be 1 (got " + std::to_string(*v) + ")");
@@ -475,7 +479,30 @@ SimulationCase read_simulation_case(const std::string& path) {
     p.add("/tilt_deg", "is required when the blade file's tilt_deg (" + message_number(blade->blade.tilt / deg) +
                            ") lies beyond the case's limit of 89 degrees: give tilt_deg within [-89, 89]");
 
-  if (const json* m = root.member("body_motion", false)) c.body_motion = read_body_motion(*m, dir, p);
+  const json* body_motion = root.member("body_motion", false);
+  if (body_motion) c.body_motion = read_body_motion(*body_motion, dir, p);
+  // The moored turbine (model.md §10): a free body instead of body_motion, and lines.
+  bool moored_sound = true;
+  if (const json* b = root.member("body", false)) {
+    mc.body.emplace();
+    moored_sound = read_body_block(*b, *mc.body, p) && moored_sound;
+  }
+  if (const json* m = root.member("mooring", false)) {
+    mc.mooring.emplace();
+    moored_sound = read_mooring_block(*m, *mc.mooring, p) && moored_sound;
+  }
+  if (mc.body) {
+    if (blade && blade->blade.tilt != 0.0)
+      p.add("/blade", "has a shaft tilt_deg of " + message_number(blade->blade.tilt / deg) +
+                          ": with /body the body's attitude tilts the rotor (body.initial.attitude_deg.pitch), a blade file's tilt is not used");
+    // The body's start is the reference of the shear profile and of the waves' mean rotor position.
+    if (j.contains("hub_depth_m") && c.env.site.hub_depth && std::fabs(*c.env.site.hub_depth + mc.body->start.position.z()) > 1e-9)
+      p.add("/hub_depth_m", "is " + message_number(*c.env.site.hub_depth) + " m, but /body/initial/position_m starts the rotor at a depth of " +
+                                message_number(-mc.body->start.position.z()) + " m: give one (the body's start sets the hub depth)");
+    c.env.site.hub_depth = -mc.body->start.position.z();
+    c.body_motion.kind = BodyMotion::Kind::external;
+    c.tilt = Schedule::constant(0.0);
+  }
   if (const json* s = root.member("summary", false)) read_summary(*s, duration, c, p);
   if (waves) {
     c.waves = waves->settings;
@@ -500,7 +527,12 @@ SimulationCase read_simulation_case(const std::string& path) {
   p.throw_if_any(path);
 
   c.rotor = make_rotor(blade->blade);
-  return c;
+  if ((mc.body || mc.mooring) && moored_sound) {
+    const char* attitude = j.contains(yaw_channel.key) ? yaw_channel.key : j.contains(tilt_channel.key) ? tilt_channel.key : nullptr;
+    check_moored_case(mc, body_motion != nullptr, attitude, p);
+    p.throw_if_any(path);
+  }
+  return mc;
 }
 
 }  // namespace hydrobem::io

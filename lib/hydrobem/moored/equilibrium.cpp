@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/QR>
 
@@ -33,7 +34,6 @@ struct Pose {
 class Balance {
  public:
   Balance(const MooredCase& mc, double speed, const RotorSpeedRule& rule) : mc_(mc), speed_(speed), rule_(rule) {
-    mc_.sim.current_speed = Schedule::constant(speed);
     mc_.sim.waves.reset();
     system_ = make_moored_system(mc_);
     if (mc_.mooring) warm_.resize(mc_.mooring->lines.size());
@@ -42,14 +42,9 @@ class Balance {
   // The loads at p into `out` (parts, tensions, the rotor); returns their sum. `keep`: the lumped lines'
   // rest shapes become the next evaluation's start.
   Vector6d loads(const Pose& p, Equilibrium& out, bool keep) {
-    const SimulationCase& c = mc_.sim;
     const Matrix3d R = p.q.toRotationMatrix(), Rt = R.transpose();
     rotor_at(p, Rt, out);
     out.members.setZero();
-    const double ref = system_.water.hub_depth;
-    const auto current = [&](const Vector3d& x) {
-      return Vector3d(speed_ * speed_ratio(c.env.profile, c.env.site, x.z() + ref), 0.0, 0.0);
-    };
     std::vector<StripWater> strips;
     for (const Member& m : mc_.body->members) {
       strips.clear();
@@ -79,15 +74,13 @@ class Balance {
           out.laid.push_back(cl.solution.laid);
         } else {
           const LumpedLine& line = system_.lumped[kind];
-          std::vector<double> start = warm_[k].empty() ? line_start_shape(l.props, line, rf, system_.fluid) : warm_[k];
-          std::vector<double> water;
-          for (int n = 0; n < line.free_nodes(); ++n) {
-            const Vector3d u = current(Vector3d(start.data() + 3 * n));
-            water.insert(water.end(), {u.x(), u.y(), u.z()});
+          // From the last pose's shape; when that fails (the fairlead moved far), from the catenary's.
+          LineRest rest = rest_at(line, rf, warm_[k].empty() ? line_start_shape(l.props, line, rf, system_.fluid) : warm_[k]);
+          if (!rest.converged && !warm_[k].empty()) rest = rest_at(line, rf, line_start_shape(l.props, line, rf, system_.fluid));
+          if (!rest.converged) {
+            out.note = "line " + l.props.name + ": its rest shape was not found (a force of " + message_number(rest.residual) + " N left)";
+            return Vector6d::Constant(std::nan(""));
           }
-          const Vector3d top = current(rf);
-          water.insert(water.end(), {top.x(), top.y(), top.z()});
-          const LineRest rest = line_at_rest(line, rf, water.data(), std::move(start));
           force = rest.load.force;
           out.fairlead_tension.push_back(rest.load.fairlead_tension);
           out.anchor_tension.push_back(rest.load.anchor_tension);
@@ -98,6 +91,26 @@ class Balance {
       }
     return out.rotor_load + out.members + out.hydrostatic + out.lines;
   }
+
+  // The line at rest in the current at its start shape's nodes.
+  LineRest rest_at(const LumpedLine& line, const Vector3d& rf, std::vector<double> start) const {
+    std::vector<double> water;
+    for (int n = 0; n < line.free_nodes(); ++n) {
+      const Vector3d u = current(Vector3d(start.data() + 3 * n));
+      water.insert(water.end(), {u.x(), u.y(), u.z()});
+    }
+    const Vector3d top = current(rf);
+    water.insert(water.end(), {top.x(), top.y(), top.z()});
+    return line_at_rest(line, rf, water.data(), std::move(start), false);  // Newton only: many poses are tried
+  }
+
+  Vector3d current(const Vector3d& x) const {
+    const SimulationCase& c = mc_.sim;
+    return Vector3d(speed_ * speed_ratio(c.env.profile, c.env.site, x.z() + system_.water.hub_depth), 0.0, 0.0);
+  }
+
+  // Another current speed, the lines' shapes kept as the next start (continuation).
+  void set_speed(double speed) { speed_ = speed; }
 
   double force_scale() const {
     const RigidBody& b = mc_.body->rigid;
@@ -177,19 +190,22 @@ Pose moved(const Pose& p, int dof, double by) {
 
 }  // namespace
 
-Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSpeedRule& rule, const Vector3d& position,
-                               const Quaterniond& attitude) {
-  Balance balance(mc, speed, rule);
+namespace {
+
+// Newton from pose p at the balance's speed.
+Equilibrium newton(const MooredCase& mc, Balance& balance, Pose p) {
   std::vector<int> free;
   for (int k = 0; k < 6; ++k)
     if (mc.body->free[k]) free.push_back(k);
   const double fs = balance.force_scale(), ls = std::max(mc.sim.rotor.disc_radius(), 1.0);
   const auto size = [&](const Vector6d& g) {  // the weighted largest free imbalance
     double m = 0.0;
-    for (int k : free) m = std::max(m, std::fabs(g[k]) / (k < 3 ? fs : fs * ls));
-    return std::isfinite(m) ? m : INFINITY;
+    for (int k : free) {
+      if (!std::isfinite(g[k])) return std::numeric_limits<double>::infinity();  // a line not solved there
+      m = std::max(m, std::fabs(g[k]) / (k < 3 ? fs : fs * ls));
+    }
+    return m;
   };
-  Pose p{position, attitude.normalized()};
   Equilibrium out, trial;
   Vector6d g = balance.loads(p, out, true);
   double r = size(g);
@@ -200,7 +216,7 @@ Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSp
     Eigen::MatrixXd J(n, n);
     Eigen::VectorXd rhs(n);
     for (int a = 0; a < n; ++a) {
-      const double h = free[a] < 3 ? 1e-5 * ls : 1e-6;
+      const double h = free[a] < 3 ? 1e-3 * ls : 1e-4;  // above the rest solves' and the BEM's noise
       Equilibrium scratch;
       const Vector6d gp = balance.loads(moved(p, free[a], h), scratch, false);
       for (int b = 0; b < n; ++b) J(b, a) = (gp[free[b]] - g[free[b]]) / h;
@@ -234,12 +250,34 @@ Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSp
   out.force_residual = out.moment_residual = 0.0;
   for (int k : free) {
     double& worst = k < 3 ? out.force_residual : out.moment_residual;
-    worst = std::max(worst, std::fabs(g[k]));
+    worst = std::isfinite(g[k]) ? std::max(worst, std::fabs(g[k])) : std::nan("");
   }
   if (!out.converged && out.note.empty())
     out.note = "Newton stalled with the loads out of balance by " + message_number(out.force_residual) + " N and " +
                message_number(out.moment_residual) + " N m";
   return out;
+}
+
+}  // namespace
+
+// From the given pose at the speed itself; failing that, in four steps of speed (a quarter of it first), each
+// from the last's pose and line shapes (a line streamed far from its catenary is found on the way).
+Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSpeedRule& rule, const Vector3d& position,
+                               const Quaterniond& attitude) {
+  const Pose start{position, attitude.normalized()};
+  Balance direct(mc, speed, rule);
+  Equilibrium e = newton(mc, direct, start);
+  if (e.converged || !(speed > 0.0)) return e;
+  Balance steps(mc, 0.25 * speed, rule);
+  Pose p = start;
+  for (int k = 1; k <= 4; ++k) {
+    steps.set_speed(0.25 * k * speed);
+    const Equilibrium stage = newton(mc, steps, p);
+    if (!stage.converged) return e;  // the direct attempt's account
+    p = {stage.position, stage.attitude};
+    if (k == 4) return stage;
+  }
+  return e;
 }
 
 }  // namespace hydrobem

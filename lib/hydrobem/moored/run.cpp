@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/core/error.hpp"
 
 namespace hydrobem {
 
@@ -78,10 +79,25 @@ HeldLoads MooredDriver::loads(const Outputs& o) const {
   return h;
 }
 
+// The body stays submerged and the state finite (model.md §10): otherwise the run stops with the key to change.
+void MooredDriver::check_state(double t) const {
+  for (double v : x_.y)
+    if (!std::isfinite(v))
+      throw ModelLimit(s_.mc->mooring ? "/mooring/line_step_s" : "/time/step_s",
+                       "the body's and lines' motion diverged by t = " + message_number(t) + " s: a smaller step (the lines' limit is " +
+                           message_number(s_.stable_step) + " s)");
+  if (!s_.body_free) return;
+  const double top = x_.y[2] + s_.mc->sim.rotor.tip_radius;
+  if (top > 0.0)
+    throw ModelLimit("/body/initial/position_m", "at t = " + message_number(t) + " s the rotor's tips reach z = " + message_number(top) +
+                                                     " m, above the mean surface: the body model holds fully submerged bodies only");
+}
+
 Inputs MooredDriver::next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) {
   if (!(held_time_ == now.time)) held_ = loads(now_out), held_time_ = now.time;
   advance_moored(s_, x_, held_, t_next - now.time, w_);
   x_.time = t_next;  // the sub-steps' sum, without its rounding
+  check_state(t_next);
   Inputs in = inputs_at(c, t_next);
   if (s_.body_free) in.body = rotor_kinematics(s_, x_);
   return in;

@@ -27,6 +27,7 @@ class MooredDriver final : public InputsDriver {
 
  private:
   HeldLoads loads(const Outputs& o) const;  // rotor from the outputs; members and the lines' water at the state
+  void check_state(double t) const;
   const MooredSystem& s_;
   MooredState x_;
   Rk4Workspace w_;

@@ -49,7 +49,7 @@ Segment segment(const LumpedLine& line, const Vector3d& a, const Vector3d& b, co
   const double length = d.norm();
   if (!(length > 0.0)) return s;  // coincident nodes: no direction, no force
   s.q = d / length;
-  const double tension = length > line.l ? line.ea * (length / line.l - 1.0) : 0.0;  // no compression
+  const double tension = length > line.l || line.compression ? line.ea * (length / line.l - 1.0) : 0.0;  // no compression
   s.force = tension + line.ba_per_l * s.q.dot(vb - va);
   return s;
 }
@@ -160,7 +160,64 @@ double line_stable_step(const LumpedLine& line) {
   return h;
 }
 
-LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* water, std::vector<double> start) {
+namespace {
+LineRest rest_newton(const LumpedLine& line, const Vector3d& rf, const double* water, std::vector<double> start);
+}
+
+// Two passes: first with segments that also push back, whose balance is smooth (a start on the catenary has
+// chords shorter than l by l³κ²/24, often more than their stretch, and a segment without stiffness stalls
+// Newton); then the line's own rule from there, which changes nothing when every segment is taut.
+// When both fail (a line in a strong current streamed far from its catenary), continuation in the water's
+// speed: still water first, then a fifth of the speed more each time, each from the last shape. Should a stage
+// fail, the line is let go from the last shape with a damping time of 1 s on every node until it stops
+// (dynamic relaxation, at most 60 s of line time), and Newton finishes from there.
+LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* water, std::vector<double> start, bool relax) {
+  const auto two_pass = [&](const double* u, std::vector<double> from) {
+    LumpedLine smooth = line;
+    smooth.compression = true;
+    LineRest first = rest_newton(smooth, rf, u, std::move(from));
+    LineRest rest = rest_newton(line, rf, u, std::move(first.r));
+    rest.iterations += first.iterations;
+    return rest;
+  };
+  LineRest rest = two_pass(water, start);
+  if (rest.converged || !water) return rest;
+  int iterations = rest.iterations;
+  const std::size_t n3 = start.size();
+  std::vector<double> scaled(n3 + 3), shape = start;
+  for (int stage = 0; stage <= 5; ++stage) {
+    for (std::size_t i = 0; i < scaled.size(); ++i) scaled[i] = 0.2 * stage * water[i];
+    rest = two_pass(scaled.data(), shape);
+    iterations += rest.iterations;
+    if (!rest.converged) break;
+    shape = rest.r;
+  }
+  if (rest.converged || !relax) {
+    rest.iterations = iterations;
+    return rest;
+  }
+  std::vector<double> y(2 * n3, 0.0);
+  std::copy(shape.begin(), shape.end(), y.begin());
+  Rk4Workspace w(y.size());
+  const double h = 0.5 * line_stable_step(line), tau = 1.0;
+  for (double t = 0.0; t < 60.0; t += h) {
+    rk4_step(t, h, y, w, [&](double, const double* s, double* d) {
+      for (std::size_t i = 0; i < n3; ++i) d[i] = s[n3 + i];
+      line_accelerations(line, s, s + n3, rf, Vector3d::Zero(), water, d + n3);
+      for (std::size_t i = 0; i < n3; ++i) d[n3 + i] -= s[n3 + i] / tau;
+    });
+    double fastest = 0.0;
+    for (std::size_t i = n3; i < 2 * n3; ++i) fastest = std::max(fastest, std::fabs(y[i]));
+    if (fastest < 1e-4) break;
+  }
+  y.resize(n3);
+  LineRest relaxed = rest_newton(line, rf, water, std::move(y));
+  relaxed.iterations += iterations;
+  return relaxed;
+}
+
+namespace {
+LineRest rest_newton(const LumpedLine& line, const Vector3d& rf, const double* water, std::vector<double> start) {
   const int n = line.free_nodes();
   const std::size_t size = 3 * static_cast<std::size_t>(n);
   LineRest rest;
@@ -170,6 +227,11 @@ LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* 
     double m = 0.0;
     for (double x : f) m = std::max(m, std::fabs(x));
     return m;
+  };
+  const auto squares = [](const std::vector<double>& f) {
+    double s = 0.0;
+    for (double x : f) s += x * x;
+    return s;
   };
   rest.load = static_forces(line, rest.r.data(), rf, water, g.data());
   rest.residual = largest(g);
@@ -217,9 +279,9 @@ LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* 
       for (int k = 0; k < n; ++k)
         for (int c = 0; c < 3; ++c) trial[3 * k + c] = rest.r[3 * k + c] + scale * step[k][c];
       const FairleadLoad load = static_forces(line, trial.data(), rf, water, gp.data());
-      const double r1 = largest(gp);
-      if (std::isfinite(r1) && r1 < rest.residual) {
-        rest.r.swap(trial), g.swap(gp), rest.load = load, rest.residual = r1, moved = true;
+      const double r1 = squares(gp);  // Newton's step descends the sum of squares (not always the largest)
+      if (std::isfinite(r1) && r1 < squares(g)) {
+        rest.r.swap(trial), g.swap(gp), rest.load = load, rest.residual = largest(g), moved = true;
         break;
       }
     }
@@ -228,6 +290,7 @@ LineRest line_at_rest(const LumpedLine& line, const Vector3d& rf, const double* 
   rest.converged = rest.residual <= tolerance;
   return rest;
 }
+}  // namespace
 
 std::vector<double> line_start_shape(const LineProperties& p, const LumpedLine& line, const Vector3d& rf, const Fluid& fluid) {
   const int n = line.free_nodes();

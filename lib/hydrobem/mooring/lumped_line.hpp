@@ -24,6 +24,7 @@ struct LumpedLine {
   double net_weight = 0.0;               // (μ − ρπd²/4) g ℓ (N), downward
   double drag_normal = 0.0, drag_tangential = 0.0;    // ½ρ Cd_n d ℓ, ½ρ Cd_t π d ℓ (kg/m)
   bool bed = false;                      // seabed contact below z = −bed_depth
+  bool compression = false;              // segments push back when shorter than l (the rest solve's first pass only)
   double bed_depth = 0.0, bed_stiffness = 0.0, bed_damping = 0.0;  // k_b d ℓ (N/m), c_b d ℓ (N s/m)
   int free_nodes() const { return segments - 1; }
 };
@@ -63,7 +64,9 @@ struct LineRest {
   int iterations = 0;
   double residual = 0.0;       // largest node force left (N)
 };
-LineRest line_at_rest(const LumpedLine& line, const Eigen::Vector3d& rf, const double* water, std::vector<double> start);
+// `relax`: when Newton and its continuation fail, let the line settle dynamically first (slow: up to 60 s of line time).
+LineRest line_at_rest(const LumpedLine& line, const Eigen::Vector3d& rf, const double* water, std::vector<double> start,
+                      bool relax = true);
 
 // A starting shape: the catenary's nodes where it reaches the fairlead (a sinking line), else the straight chord.
 std::vector<double> line_start_shape(const LineProperties& p, const LumpedLine& line, const Eigen::Vector3d& rf, const Fluid& fluid);

@@ -1,0 +1,70 @@
+// The coupled moored turbine against its own equilibrium (model.md §10 "Consistency"; issue 19 acceptance 5):
+// released away from the equilibrium pose in a constant current, the body, its line and its rotor settle on
+// the pose, tensions and power the equilibrium solver finds, and the shaft torque rolls it to its roll.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <string>
+
+#include "hydrobem/core/constants.hpp"
+#include "hydrobem/io/simulation_case.hpp"
+#include "hydrobem/moored/equilibrium.hpp"
+#include "hydrobem/moored/run.hpp"
+
+using namespace hydrobem;
+using Eigen::Vector3d;
+
+namespace {
+
+MooredCase oct_case(LineModel model) {
+  MooredCase mc = io::read_case(std::string(HYDROBEM_SOURCE_DIR) + "/tests/moored/cases/oct_catenary.json");
+  mc.mooring->lines[0].props.model = model;
+  mc.mooring->lines[0].props.segments = 20;
+  mc.mooring->lines[0].props.ba = 2e5;
+  return mc;
+}
+
+struct Settled {
+  double x, z, roll, pitch, tension, power;
+};
+
+// Means over the last 25 % of a run released from `position`, level (roll 0).
+Settled settle(MooredCase mc, const Vector3d& position, double duration) {
+  mc.sim.time.duration = duration;
+  mc.sim.initial_wake = InitialWake::zero;
+  const MooredSummary s = simulate_moored(mc, position, Eigen::Quaterniond::Identity());
+  const std::vector<std::string> names = moored_channel_names(mc);
+  const auto mean = [&](const std::string& n) {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == n) return s.extra[k].mean;
+    FAIL("no channel " << n);
+    return 0.0;
+  };
+  return {mean("body_x_m"), mean("body_z_m"), mean("body_roll_deg"), mean("body_pitch_deg"), mean("line_cable_fairlead_tension_N"),
+          s.rotor.channels[static_cast<std::size_t>(Channel::power)].mean};
+}
+
+}  // namespace
+
+TEST_CASE("coupled: the moored OCT settles on its equilibrium pose, tension and power", "[moored][coupled]") {
+  for (LineModel model : {LineModel::catenary, LineModel::lumped_mass}) {
+    const MooredCase mc = oct_case(model);
+    const Equilibrium e = moored_equilibrium(mc, 1.6, case_speed_rule(mc), mc.body->start.position, mc.body->start.attitude);
+    REQUIRE(e.converged);
+    const Vector3d rpy = roll_pitch_yaw(e.attitude) / deg;
+    // Released 3 m downstream, 2 m high and level, from a zero wake.
+    const Settled s = settle(mc, e.position + Vector3d(3.0, 0.0, 2.0), 160.0);
+    INFO((model == LineModel::catenary ? "catenary" : "lumped-mass") << ": equilibrium x " << e.position.x() << " z " << e.position.z()
+                                                                        << " roll " << rpy.x() << " pitch " << rpy.y() << " tension "
+                                                                        << e.fairlead_tension[0] << " power " << e.rotor.power);
+    INFO("settled: x " << s.x << " z " << s.z << " roll " << s.roll << " pitch " << s.pitch << " tension " << s.tension << " power " << s.power);
+    // Means within 1 % (positions: of the line's length, the scale they move over).
+    CHECK(std::fabs(s.x - e.position.x()) < 0.01 * mc.mooring->lines[0].props.length);
+    CHECK(std::fabs(s.z - e.position.z()) < 0.01 * mc.mooring->lines[0].props.length);
+    CHECK(s.tension == Approx(e.fairlead_tension[0]).epsilon(0.01));
+    CHECK(s.power == Approx(e.rotor.power).epsilon(0.01));
+    // The shaft torque rolls the level body to the equilibrium's roll (hydrostatic moment against torque).
+    CHECK(rpy.x() > 1.0);
+    CHECK(s.roll == Approx(rpy.x()).epsilon(0.01));
+    CHECK(s.pitch == Approx(rpy.y()).margin(0.05));
+  }
+}
