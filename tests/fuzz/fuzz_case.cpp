@@ -1,4 +1,5 @@
-// Simulation case files (`simulate`), with the blade file and tables they name.
+// Simulation case files (`simulate`, `equilibrium`), with the blade file and tables they name, and the moored
+// body and mooring blocks.
 #include "harness.hpp"
 #include "hydrobem/io/simulation_case.hpp"
 
@@ -12,7 +13,22 @@ void check(const hydrobem::Schedule& s, const char* what) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hydrobem;
   return fuzz::run_reader(data, size, "case.json", [](const std::string& path) {
-    const SimulationCase c = io::read_simulation_case(path);
+    const MooredCase mc = io::read_case(path);
+    const SimulationCase& c = mc.sim;
+    if (mc.body) {  // the moored body and its lines (model.md §10)
+      const RigidBody& b = mc.body->rigid;
+      fuzz::require_finite(std::vector<double>{b.mass, b.displaced_volume, b.center_of_mass.norm(), b.center_of_buoyancy.norm(),
+                                               b.inertia.norm(), mc.body->start.position.norm(), mc.body->start.attitude.norm()},
+                           "body");
+      for (const Member& m : mc.body->members)
+        fuzz::require_finite(std::vector<double>{m.end_a.norm(), m.end_b.norm(), m.diameter, m.cd_normal, m.cd_axial, m.ca_normal, m.ca_axial},
+                             "member");
+    }
+    if (mc.mooring)
+      for (const MooringLine& l : mc.mooring->lines)
+        fuzz::require_finite(std::vector<double>{l.anchor.norm(), l.fairlead.norm(), l.props.length, l.props.diameter, l.props.mass_per_length,
+                                                 l.props.ea, l.props.ba},
+                             "mooring line");
     fuzz::require_finite(c.rotor.tip_radius, "rotor tip radius");
     for (const auto& e : c.rotor.elements) {
       fuzz::require_finite(e.r, "element r");

@@ -153,7 +153,7 @@ def seeds():
     s["aerodyn_blade"] = {"MHK_RM1_AeroDyn_Blade.dat": text("blades/rm1/MHK_RM1_AeroDyn_Blade.dat")}
     # Case and study files (cheap rotor), with the one-key changes.
     cases = {}
-    for d in ("studies/transients-rm1/cases", "studies/thesis-reproduction/cases", "studies/waves/cases"):
+    for d in ("studies/transients-rm1/cases", "studies/thesis-reproduction/cases", "studies/waves/cases", "tests/moored/cases"):
         for f in sorted(os.listdir(os.path.join(ROOT, d))):
             if f.endswith(".json"):
                 cases[f] = rooted(os.path.join(d, f), cheap_blade=True)
@@ -162,6 +162,10 @@ def seeds():
     cases["bad_yaw_80.json"] = changed(step, "/yaw_deg", 80)
     cases["bad_steps_1e8.json"] = changed(step, "/time/duration_s", 1e6)
     cases["bad_tp_denormal.json"] = changed(cases["base.json"], "/waves/tp_s", 5e-324) if "base.json" in cases else step
+    moored = cases["oct_catenary.json"]
+    cases["oct_lumped.json"] = moored.replace('"model": "catenary"', '"model": "lumped-mass", "segments": 10')
+    cases["bad_body_mass_0.json"] = changed(moored, "/body/mass_kg", 0)
+    cases["bad_line_short.json"] = moored.replace('"length_m": 110', '"length_m": 50')
     s["case"] = cases
     studies = {}
     for f in ("study.json", "energy.json", "no-cavitation.json", "rm1-operating.json"):
@@ -242,6 +246,12 @@ def main():
             with open(os.path.join(d, name), "w", encoding="utf-8", newline="") as f:
                 f.write(content)
             total += len(content.encode())
+    # Every kept finding seeds its target's corpus too (tests/fuzz/regressions/TARGET/*).
+    regressions = os.path.join(ROOT, "tests/fuzz/regressions")
+    for target in sorted(os.listdir(regressions)) if os.path.isdir(regressions) else []:
+        for name in sorted(os.listdir(os.path.join(regressions, target))):
+            shutil.copyfile(os.path.join(regressions, target, name), os.path.join(OUT, target, name))
+            total += os.path.getsize(os.path.join(OUT, target, name))
     print("%d targets, %.0f kB of seeds in %s" % (len(os.listdir(OUT)), total / 1e3, os.path.relpath(OUT, ROOT)), file=sys.stderr)
 
 
