@@ -275,8 +275,8 @@ void check_moored_case(const MooredCase& mc, bool body_motion_given, const char*
       if (mc.mooring->line_step && *mc.mooring->line_step > limit)
         p.add("/mooring/line_step_s", "is " + message_number(*mc.mooring->line_step) + " s, above line " + l.props.name +
                                           "'s RK4 stability limit of " + message_number(limit) +
-                                          " s (its fastest axial mode, from EA, BA, the segment length and the mass per length): at most that, or leave it out for half of it");
-      const double steps = c.time.step / (mc.mooring->line_step ? *mc.mooring->line_step : 0.5 * limit);
+                                          " s (its fastest axial mode, from EA, BA, the segment length and the mass per length): at most that, or leave it out for four fifths of it");
+      const double steps = c.time.step / (mc.mooring->line_step ? *mc.mooring->line_step : line_step_fraction * limit);
       if (steps > 1e5)
         p.add(where + "/segments", "needs " + message_number(std::ceil(steps)) + " line sub-steps per time step (stability limit " + message_number(limit) +
                                        " s): fewer segments or a softer line (at most 1e5 sub-steps)");

@@ -71,9 +71,9 @@ MooredSystem make_moored_system(const MooredCase& mc) {
       throw ModelLimit("/mooring/line_step_s", "a line step of " + message_number(h) + " s exceeds the lines' RK4 stability limit of " +
                                                    message_number(s.stable_step) +
                                                    " s (their fastest axial mode, set by EA, BA, the segment length and the mass per length; "
-                                                   "model.md §10): give at most that, or leave line_step_s out for half of it");
+                                                   "model.md §10): give at most that, or leave line_step_s out for four fifths of it");
   } else if (std::isfinite(s.stable_step)) {
-    h = 0.5 * s.stable_step;
+    h = line_step_fraction * s.stable_step;
   }
   s.sub_steps = std::max(1, static_cast<int>(std::ceil(dt / h - 1e-9)));
   s.sub_step = dt / s.sub_steps;

@@ -40,9 +40,13 @@ struct MooringLine {
   Eigen::Vector3d fairlead = Eigen::Vector3d::Zero();  // body frame, from O (m)
 };
 
+// The default line step's share of the lines' RK4 stability limit: RK4 damps the fastest (axial, unphysical
+// at this resolution) modes below it, and the step sets the lines' cost.
+inline constexpr double line_step_fraction = 0.8;
+
 struct MooringSettings {
   Seabed seabed;                    // its depth: the case's water depth
-  std::optional<double> line_step;  // s; default half the lines' RK4 limit (line_stable_step)
+  std::optional<double> line_step;  // s; default line_step_fraction of the lines' RK4 limit (line_stable_step)
   std::vector<MooringLine> lines;
 };
 

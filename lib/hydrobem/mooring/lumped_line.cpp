@@ -48,7 +48,7 @@ Segment segment(const LumpedLine& line, const Vector3d& a, const Vector3d& b, co
   const Vector3d d = b - a;
   const double length = d.norm();
   if (!(length > 0.0)) return s;  // coincident nodes: no direction, no force
-  s.q = d / length;
+  s.q = d * (1.0 / length);
   const double tension = length > line.l || line.compression ? line.ea * (length / line.l - 1.0) : 0.0;  // no compression
   s.force = tension + line.ba_per_l * s.q.dot(vb - va);
   return s;
@@ -59,8 +59,9 @@ Vector3d node_load(const LumpedLine& line, const Vector3d& x, const Vector3d& v,
                    double share) {
   Vector3d u = -v;
   if (water) u += Vector3d(water[0], water[1], water[2]);
-  const Vector3d ut = u.dot(tangent) * tangent, un = u - ut;
-  Vector3d f = share * (line.drag_normal * un.norm() * un + line.drag_tangential * ut.norm() * ut);
+  const double along = u.dot(tangent);  // |u_t| = |u·t|: one square root fewer
+  const Vector3d un = u - along * tangent;
+  Vector3d f = share * (line.drag_normal * un.norm() * un + line.drag_tangential * std::fabs(along) * along * tangent);
   f.z() -= share * line.net_weight;
   if (line.bed) {
     const double below = -line.bed_depth - x.z();
@@ -103,7 +104,7 @@ FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const d
   const auto vel = [&](int k) { return k == 0 ? Vector3d::Zero() : k == n + 1 ? vf : Vector3d(v + 3 * (k - 1)); };
   // M = α I + β t tᵀ (mass, added mass normal and along the node's tangent); M⁻¹ by Sherman–Morrison.
   const double alpha = line.mass + line.added_normal, beta = line.added_tangential - line.added_normal;
-  const double beta_ratio = beta / (alpha + beta);
+  const double beta_ratio = beta / (alpha + beta), inv_alpha = 1.0 / alpha;
   FairleadLoad out;
   Vector3d p_prev = line.anchor, p_cur = pos(1), v_cur = vel(1);
   Segment below = segment(line, p_prev, p_cur, Vector3d::Zero(), v_cur);
@@ -113,7 +114,7 @@ FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const d
     const Segment above = segment(line, p_cur, p_next, v_cur, v_next);
     const Vector3d t = tangent_of(p_prev, p_next);
     const Vector3d f = above.force * above.q - below.force * below.q + node_load(line, p_cur, v_cur, t, water ? water + 3 * (k - 1) : nullptr, 1.0);
-    const Vector3d a = (f - beta_ratio * t.dot(f) * t) / alpha;
+    const Vector3d a = (f - beta_ratio * t.dot(f) * t) * inv_alpha;
     for (int c = 0; c < 3; ++c) accel[3 * (k - 1) + c] = a[c];
     p_prev = p_cur, p_cur = p_next, v_cur = v_next, below = above;
   }
