@@ -75,8 +75,9 @@ int run(const EquilibriumArgs& a) {
   Progress progress("equilibrium", speeds.size(), a.progress);
   const std::size_t n = speeds.size(), chunk = 64;
   std::size_t unconverged = 0;
-  std::vector<std::string> text(std::min(n, chunk));
+  std::vector<std::string> text(std::min(n, chunk)), why(text.size());
   std::vector<char> ok(text.size());
+  std::size_t told = 0;  // notes printed (at most max_reported_problems)
   for (std::size_t start = 0; start < n; start += chunk) {
     const std::size_t m = std::min(chunk, n - start);
     std::exception_ptr failure;
@@ -90,6 +91,7 @@ int run(const EquilibriumArgs& a) {
         text[i].clear();
         writer.append_row(text[i], row);
         ok[i] = e.converged;
+        why[i] = e.note;
       } catch (...) {
 #pragma omp critical
         failure = std::current_exception();
@@ -98,6 +100,8 @@ int run(const EquilibriumArgs& a) {
     for (std::size_t i = 0; i < m; ++i) {
       out.write(text[i]);
       unconverged += ok[i] ? 0 : 1;
+      if (!ok[i] && told++ < max_reported_problems)
+        std::fprintf(stderr, "hydrobem equilibrium: %s m/s: %s\n", message_number(speeds[start + i]).c_str(), why[i].c_str());
     }
     progress.update(start + m);
   }

@@ -260,6 +260,22 @@ Equilibrium newton(const MooredCase& mc, Balance& balance, Pose p) {
 
 }  // namespace
 
+namespace {
+
+// A balance above the surface is not one the model holds (model.md §10: fully submerged bodies).
+void check_submerged(const MooredCase& mc, Equilibrium& e) {
+  if (!e.converged) return;
+  double top = e.position.z() + mc.sim.rotor.tip_radius;
+  for (const Member& m : mc.body->members)
+    for (const Vector3d& end : {m.end_a, m.end_b}) top = std::max(top, (e.position + e.attitude * end).z() + 0.5 * m.diameter);
+  if (top > 0.0) {
+    e.converged = false;
+    e.note = "the loads balance with the body " + message_number(top) + " m above the mean surface, where the model does not hold";
+  }
+}
+
+}  // namespace
+
 // From the given pose at the speed itself; failing that, in four steps of speed (a quarter of it first), each
 // from the last's pose and line shapes (a line streamed far from its catenary is found on the way).
 Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSpeedRule& rule, const Vector3d& position,
@@ -267,6 +283,7 @@ Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSp
   const Pose start{position, attitude.normalized()};
   Balance direct(mc, speed, rule);
   Equilibrium e = newton(mc, direct, start);
+  check_submerged(mc, e);
   if (e.converged || !(speed > 0.0)) return e;
   Balance steps(mc, 0.25 * speed, rule);
   Pose p = start;
@@ -275,7 +292,11 @@ Equilibrium moored_equilibrium(const MooredCase& mc, double speed, const RotorSp
     const Equilibrium stage = newton(mc, steps, p);
     if (!stage.converged) return e;  // the direct attempt's account
     p = {stage.position, stage.attitude};
-    if (k == 4) return stage;
+    if (k == 4) {
+      Equilibrium last = stage;
+      check_submerged(mc, last);
+      return last;
+    }
   }
   return e;
 }
