@@ -26,10 +26,11 @@ ax[2].plot(d["time_s"], [t / 1e3 for t in d["line_cable_fairlead_tension_N"]])
 ax[2].plot([5.5], [1.118], "ko", label="thesis: peak 1.118 kN at 5.5 s")
 ax[2].set_ylabel("line tension (kN)")
 ax[2].set_xlabel("time (s)")
+ax[2].set_xlim(0, 60)  # settled by 30 s; the run goes on to 300 s unchanged
 for a in ax:
     a.legend(loc="lower right")
     a.grid(alpha=0.3)
-fig.suptitle("Moored OCT, 1.6 m/s, 41.76 rpm, from a zero wake")
+fig.suptitle("Moored OCT, 1.6 m/s, 41.76 rpm, from a zero wake (first 60 s of 300)")
 fig.tight_layout()
 fig.savefig(os.path.join(out, "oct_1p6.png"), dpi=110)
 

@@ -68,3 +68,18 @@ TEST_CASE("coupled: the moored OCT settles on its equilibrium pose, tension and 
     CHECK(s.pitch == Approx(rpy.y()).margin(0.05));
   }
 }
+
+TEST_CASE("coupled: the OCT's equilibrium roll is the hydrostatic balance of its shaft torque, asin(Q / K)", "[moored][coupled]") {
+  // model.md §10: the torque the shaft passes rolls the body until the hydrostatic moment K sin(roll) balances it,
+  // K = g (rho V z_B - m z_G); the line pulls at a fairlead 5 cm below the axis, so its moment is small.
+  const MooredCase mc = oct_case(LineModel::catenary);
+  const Equilibrium e = moored_equilibrium(mc, 1.6, case_speed_rule(mc), mc.body->start.position, mc.body->start.attitude);
+  REQUIRE(e.converged);
+  const RigidBody& b = mc.body->rigid;
+  const Fluid& f = mc.sim.env.fluid;
+  const double K = f.gravity * (f.density * b.displaced_volume * b.center_of_buoyancy.z() - b.mass * b.center_of_mass.z());
+  const double expected = std::asin(e.rotor.torque / K) / deg;
+  const double roll = roll_pitch_yaw(e.attitude).x() / deg;
+  INFO("roll " << roll << " deg against asin(Q/K) = " << expected << " deg (Q " << e.rotor.torque << " N m, K " << K << " N m/rad)");
+  CHECK(roll == Approx(expected).epsilon(0.01));
+}
