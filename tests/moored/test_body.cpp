@@ -9,6 +9,7 @@
 #include "hydrobem/body/member.hpp"
 #include "hydrobem/body/rigid_body.hpp"
 #include "hydrobem/core/constants.hpp"
+#include "hydrobem/inflow/waves.hpp"
 
 using namespace hydrobem;
 using Eigen::Vector3d;
@@ -134,4 +135,50 @@ TEST_CASE("rigid body: its mass matrix, Coriolis terms that do no work, weight a
   CHECK(rpy.x() == Approx(0.1));
   CHECK(rpy.y() == Approx(-0.2));
   CHECK(rpy.z() == Approx(0.3));
+}
+
+TEST_CASE("members: in a regular wave a fixed member feels Morison's force on the §8 kinematics", "[body][member]") {
+  // A regular wave H 2 m, T 7 s on 50 m of water; a 2 m cylinder along y (parallel to the crests) centred 10 m
+  // down. The expected force is written from §8 directly: u = (H/2) ω cosh(k(z+h))/sinh(kh) cos θ along x,
+  // ∂u/∂t = −(H/2) ω² cosh(k(z+h))/sinh(kh) sin θ, θ = ωt − kx, and Morison per strip:
+  // F_x = ρ V (1 + Ca) ∂u/∂t + ½ ρ Cd D L |u_n| u, u_n = (u, 0, w) with w = −(H/2) ω sinh(k(z+h))/sinh(kh) sin θ
+  // (every strip sees the same flow: the member lies along a crest).
+  WaveSettings s;
+  s.spectrum = SpectrumKind::regular;
+  s.height = 2.0, s.period = 7.0;
+  const double h = 50.0, rho = 1025.0, g = 9.81;
+  const WaveField field = make_wave_field(s, h, 0.0, g, rho);
+  REQUIRE(field.components.size() == 1);
+  const double omega = 2.0 * pi / s.period, k = field.components[0].k;
+  CHECK(omega * omega == Approx(g * k * std::tanh(k * h)).epsilon(1e-12));
+  Member m;
+  m.end_a = Vector3d(0.0, 1.0, 0.0);
+  m.end_b = Vector3d(0.0, -1.0, 0.0);
+  m.diameter = 0.5, m.cd_normal = 1.2, m.ca_normal = 1.0, m.strips = 8;
+  const Vector3d centre(3.0, 0.0, -10.0);
+  const double z = centre.z(), fh = std::cosh(k * (z + h)) / std::sinh(k * h), fv = std::sinh(k * (z + h)) / std::sinh(k * h);
+  const double vol = pi / 4 * 0.25 * 2.0;
+  for (double t : {0.0, 0.9, 2.3, 4.1}) {
+    std::vector<StripWater> strips;
+    for (const Vector3d& c : strip_centres(m)) {
+      const WaveFlow f = wave_flow(field, centre.x() + c.x(), centre.y() + c.y(), centre.z() + c.z(), t);
+      strips.push_back({Vector3d(f.u[0], f.u[1], f.u[2]), Vector3d(f.a[0], f.a[1], f.a[2])});
+      // The flow's velocity is wave_kinematics', its acceleration the velocity's time derivative.
+      const WaveKinematics w = wave_kinematics(field, centre.x() + c.x(), centre.y() + c.y(), centre.z() + c.z(), t);
+      CHECK(f.u[0] == Approx(w.u).margin(1e-14));
+      CHECK(f.u[2] == Approx(w.w).margin(1e-14));
+      const double dt = 1e-5;
+      const WaveKinematics w1 = wave_kinematics(field, centre.x() + c.x(), 0.0, centre.z() + c.z(), t + dt);
+      const WaveKinematics w0 = wave_kinematics(field, centre.x() + c.x(), 0.0, centre.z() + c.z(), t - dt);
+      CHECK(f.a[0] == Approx((w1.u - w0.u) / (2.0 * dt)).margin(1e-8));
+      CHECK(f.a[2] == Approx((w1.w - w0.w) / (2.0 * dt)).margin(1e-8));
+    }
+    const double theta = omega * t - k * centre.x() + field.components[0].phase;
+    const double u = 1.0 * omega * fh * std::cos(theta), a = -1.0 * omega * omega * fh * std::sin(theta);
+    const double w = -1.0 * omega * fv * std::sin(theta);
+    const double expected = rho * vol * (1.0 + m.ca_normal) * a + 0.5 * rho * m.cd_normal * m.diameter * 2.0 * std::hypot(u, w) * u;
+    const Vector6d f = member_loads(m, Vector6d::Zero(), strips.data(), rho);
+    INFO("t " << t << ": u " << u << " m/s, du/dt " << a << " m/s^2");
+    CHECK(f[0] == Approx(expected).epsilon(1e-10));
+  }
 }
