@@ -37,10 +37,12 @@ std::string header(const std::vector<std::string>& extra) {
   return h + "\n";
 }
 
-// The channels whose NaN is a legitimate "unavailable" (model.md §7 item 7; polars without cp_min).
-bool may_be_unavailable(std::size_t k) {
+// The channels whose NaN is a legitimate "unavailable" (model.md §7 item 7; polars without cp_min; the
+// coefficients in slack water, where there is no reference speed).
+bool may_be_unavailable(std::size_t k, const Outputs& o) {
   const auto c = static_cast<Channel>(k);
-  return c == Channel::gyro_tilt || c == Channel::gyro_yaw || c == Channel::min_cavitation_margin;
+  return c == Channel::gyro_tilt || c == Channel::gyro_yaw || c == Channel::min_cavitation_margin ||
+         ((c == Channel::cp || c == Channel::ct) && o[Channel::current_speed] == 0.0);
 }
 
 // NaN (unavailable or never settled) becomes null.
@@ -154,6 +156,16 @@ int run_case(const SimulateArgs& a) {
     if (const std::string note = record_note(case_wave_field(c), c.time.duration); !note.empty())
       std::fprintf(stderr, "hydrobem simulate: warning: %s\n", note.c_str());
   estimate_work(c);
+  // Slack water (issue 19): valid, but the wake's advection time τ1 is floored at a hub speed of 1e-3 m/s
+  // (model.md §7 item 5), about 10^3 s, so the induced velocities hardly change while the current is still.
+  for (std::size_t k = 0; k < c.current_speed.value.size(); ++k)
+    if (c.current_speed.value[k] == 0.0) {
+      std::fprintf(stderr, "hydrobem simulate: warning: slack water from t = %s s: the wake's time constant is floored at a hub speed of "
+                           "1e-3 m/s (about %s s here), so the induced velocities stay near their values before; cp and ct are empty there\n",
+                   message_number(c.current_speed.time.empty() ? 0.0 : c.current_speed.time[k]).c_str(),
+                   message_number(1.1 * c.rotor.tip_radius / 1e-3).c_str());
+      break;
+    }
   set_threads(a.threads);
   const auto [position, attitude] = start_pose(mc);
   io::OutputFile series(a.output, "-o");
@@ -166,7 +178,7 @@ int run_case(const SimulateArgs& a) {
     for (std::size_t k = 0; k < channel_count; ++k) {
       // Empty cells mean "unavailable" (no cp_min, no rotor inertia); any other non-finite value is a
       // failed run, never a silently empty power or rpm cell (as curve, loads and power-curve).
-      if (!std::isfinite(o.value[k]) && !(std::isnan(o.value[k]) && may_be_unavailable(k)))
+      if (!std::isfinite(o.value[k]) && !(std::isnan(o.value[k]) && may_be_unavailable(k, o)))
         throw std::runtime_error(std::string("internal error: non-finite ") + channel_info(k).name + " at t = " +
                                  message_number(o[Channel::time]) + " s");
       if (k) buffer += ',';

@@ -171,3 +171,41 @@ TEST_CASE("moored CLI: simulate writes the body's and the line's channels after 
   CHECK(s["channels"].contains("body_z_m"));
   CHECK(s["channels"]["line_cable_fairlead_tension_N"]["mean"].get<double>() > 0.0);
 }
+
+TEST_CASE("moored CLI: slack water (a current of 0) runs, fixed or moored, with empty coefficients and a warning", "[cli][moored]") {
+  const std::string dir = temp_dir("moored-slack");
+  json moored = oct_case();
+  moored["current_speed_mps"] = 0;
+  moored["time"]["duration_s"] = 1.0;
+  json fixed = moored;
+  fixed.erase("body");
+  fixed.erase("mooring");
+  json step = fixed;
+  step["current_speed_mps"] = {{"table", {{0, 1.6}, {0.5, 0}}}, {"interpolation", "step"}};
+  for (const auto& [name, c] : {std::pair<std::string, json>{"moored", moored}, {"fixed", fixed}, {"step", step}}) {
+    write_text(fs::path(dir) / (name + ".json"), c.dump(2));
+    const CliResult r = run_cli("simulate " + name + ".json -o " + name + ".csv --threads 1", dir);
+    INFO(name << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("slack water") != std::string::npos);
+    const auto rows = parse_csv(slurp(fs::path(dir) / (name + ".csv")));
+    const auto& h = rows[0];
+    const std::size_t cp = std::find(h.begin(), h.end(), "cp") - h.begin(), u = std::find(h.begin(), h.end(), "current_speed_mps") - h.begin();
+    for (std::size_t i = 1; i < rows.size(); ++i)
+      for (std::size_t k = 0; k < rows[i].size(); ++k) {
+        if (rows[i][k].empty()) {
+          CHECK(std::stod(rows[i][u]) == 0.0);  // only the coefficients without a current are empty
+          CHECK((k == cp || h[k] == "ct" || h[k].find("gyro") == 0 || h[k] == "min_cavitation_margin"));
+        } else {
+          CHECK(std::isfinite(std::stod(rows[i][k])));
+        }
+      }
+  }
+  // The equilibrium in slack water: the body floats up against its line.
+  write_text(fs::path(dir) / "eq.json", oct_case().dump(2));
+  const CliResult e = run_cli("equilibrium eq.json --speeds 0 --columns speed_mps,z_m,converged -o eq.csv", dir);
+  REQUIRE(e.exit_code == 0);
+  const auto rows = parse_csv(slurp(fs::path(dir) / "eq.csv"));
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[1][2] == "1");
+}

@@ -154,7 +154,7 @@ std::vector<BadCase> bad_cases() {
       {"out-of-range yaw", [](json& c) { c["yaw_deg"] = 95; }, "/yaw_deg", "must be <= 89 (got 95)"},
       {"out-of-range yaw in a table", [](json& c) { c["yaw_deg"] = {{"table", {{0, 0}, {0.5, -90}}}}; }, "/yaw_deg/table/1/1",
        "must be >= -89 (got -90)"},
-      {"zero current", [](json& c) { c["current_speed_mps"] = 0; }, "/current_speed_mps", "must be > 0 (got 0)"},
+      {"negative current", [](json& c) { c["current_speed_mps"] = -0.5; }, "/current_speed_mps", "must be >= 0 (got -0.5)"},
       {"too few azimuths", [](json& c) { c["mesh"]["azimuths"] = 3; }, "/mesh/azimuths", "must be >= 4 (got 3)"},
       {"summary window reversed", [](json& c) { c["summary"] = {{"window_s", {0.8, 0.5}}}; }, "/summary/window_s",
        "must have t0 < t1"},

@@ -377,9 +377,9 @@ TEST_CASE("simulation case: angles and speeds out of range", "[io][simulation_ca
     CHECK_PROBLEM(path, o, "/tilt_deg", "must be <= 89 (got 89.5)");
     CHECK_PROBLEM(path, o, "/pitch_deg", "must be >= -180 (got -181)");
   }
-  SECTION("zero current") {
-    const auto [path, o] = load("current-zero", with("/current_speed_mps", 0));
-    CHECK_PROBLEM(path, o, "/current_speed_mps", "must be > 0 (got 0)");
+  SECTION("negative current (0, slack water, is valid: issue 19)") {
+    const auto [path, o] = load("current-negative", with("/current_speed_mps", -0.5));
+    CHECK_PROBLEM(path, o, "/current_speed_mps", "must be >= 0 (got -0.5)");
   }
   SECTION("mesh azimuths") {
     const auto [path, o] = load("mesh-range", with("/mesh/azimuths", 3));

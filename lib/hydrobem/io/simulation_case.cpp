@@ -76,7 +76,7 @@ struct Channel {
 };
 constexpr Channel rotor_speed_channel{"rotor_speed_rpm", {0.0, 10000.0}, rpm};
 constexpr Channel pitch_channel{"pitch_deg", {-180.0, 180.0}, deg};
-constexpr Channel current_channel{"current_speed_mps", {0.0, 20.0, true}, 1.0};
+constexpr Channel current_channel{"current_speed_mps", {0.0, 20.0}, 1.0};  // 0: slack water (issue 19)
 constexpr Channel yaw_channel{"yaw_deg", {-89.0, 89.0}, deg};
 constexpr Channel tilt_channel{"tilt_deg", {-89.0, 89.0}, deg};
 

@@ -553,8 +553,9 @@ Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Wor
   o[Channel::fz] = total.fz;
   o[Channel::tilt_moment] = total.tilt_moment;
   o[Channel::yaw_moment] = total.yaw_moment;
-  o[Channel::cp] = o[Channel::power] / (q * in.speed);
-  o[Channel::ct] = total.thrust / q;
+  // Slack water (issue 19): no reference speed, so no coefficients (NaN: unavailable, an empty cell).
+  o[Channel::cp] = in.speed > 0.0 ? o[Channel::power] / (q * in.speed) : std::nan("");
+  o[Channel::ct] = in.speed > 0.0 ? total.thrust / q : std::nan("");
   o[Channel::mean_axial_induction] = s.mean_axial_induction;
   o[Channel::tau1] = s.tau1;
   o[Channel::blade1_root_flap] = total.root_flap;
