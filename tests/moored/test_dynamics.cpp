@@ -8,6 +8,7 @@
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/moored/dynamics.hpp"
+#include "hydrobem/mooring/catenary.hpp"
 
 using namespace hydrobem;
 using Eigen::Vector3d;
@@ -130,4 +131,48 @@ TEST_CASE("body: a spinning rotor under a steady pitch rate yields the yaw momen
   // model.md §7 item 7: −ω × (I Ω e_x) = (0, 0, I Ω q) for ω = (0, q, 0).
   CHECK(load[5] == Approx(250.0 * omega * q).epsilon(1e-12));
   for (int k = 0; k < 5; ++k) CHECK(std::fabs(load[k]) < 1e-9);
+}
+
+TEST_CASE("lines on a prescribed body: a slow surge of the fairlead gives the catenary's tension at each position", "[moored][lines]") {
+  // The mooring beside body_motion (no body): the lines follow the prescribed fairlead, their tensions outputs.
+  // A 2 m surge over 400 s is quasi-static for a 110 m line, so the lumped line's fairlead tension follows the
+  // catenary's at the fairlead's instantaneous position (within 0.1 %: the 40 segments' discretisation, the seabed's
+  // springs and what is left of the motion's dynamics).
+  MooredCase mc;
+  mc.sim.current_speed = Schedule::constant(0.0);
+  mc.sim.time.step = 0.01;
+  mc.sim.env.site.hub_depth = 20.0;
+  mc.sim.env.site.water_depth = 50.0;
+  mc.sim.body_motion.kind = BodyMotion::Kind::harmonic;
+  mc.sim.body_motion.harmonics.push_back({Dof::surge, 2.0, 400.0, 0.0});
+  MooringSettings m;
+  MooringLine l;
+  l.props.name = "chain";
+  l.props.length = 110.0, l.props.segments = 40, l.props.diameter = 0.08, l.props.mass_per_length = 40.0;
+  l.props.ea = 5e8, l.props.ba = 4e5;
+  l.anchor = Vector3d(-100.0, 0.0, -50.0);
+  l.fairlead = Vector3d(-3.03, 0.0, -0.05);
+  m.lines.push_back(l);
+  mc.mooring = m;
+  const MooredSystem s = make_moored_system(mc);
+  REQUIRE_FALSE(s.body_free);
+  MooredState x = initial_moored_state(s, Vector3d::Zero(), Eigen::Quaterniond::Identity());
+  Rk4Workspace w;
+  const HeldLoads held;
+  const CatenaryLine cat{l.props.length, submerged_weight(l.props, mc.sim.env.fluid), l.props.ea, true};
+  double worst = 0.0;
+  for (int k = 1; k <= 10000; ++k) {  // 100 s: a quarter of the surge's period
+    advance_moored(s, x, held, 0.01, w);
+    if (k % 1000) continue;
+    Vector3d rf, vf;
+    prescribed_point(s, x.time, l.fairlead, rf, vf);
+    const LoadBreakdown b = load_breakdown(s, x, held);
+    const CatenaryLoads c = catenary_loads(cat, l.anchor, rf);
+    REQUIRE(c.solution.converged());
+    const double t_cat = std::hypot(c.solution.h, c.solution.v);
+    worst = std::max(worst, std::fabs(b.fairlead_tension[0] / t_cat - 1.0));
+    INFO("t " << x.time << " s: fairlead x " << rf.x() << " m, tension " << b.fairlead_tension[0] << " N against the catenary's " << t_cat);
+    CHECK(b.fairlead_tension[0] == Approx(t_cat).epsilon(1e-3));
+  }
+  CHECK(worst > 0.0);
 }

@@ -108,7 +108,8 @@ FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const d
   FairleadLoad out;
   Vector3d p_prev = line.anchor, p_cur = pos(1), v_cur = vel(1);
   Segment below = segment(line, p_prev, p_cur, Vector3d::Zero(), v_cur);
-  out.anchor_tension = below.force;
+  // What the anchor holds: the bottom segment and its node's half share (as the catenary's √(H² + V_a²)).
+  out.anchor_tension = (below.force * below.q + node_load(line, line.anchor, Vector3d::Zero(), below.q, nullptr, 0.5)).norm();
   for (int k = 1; k <= n; ++k) {
     const Vector3d p_next = pos(k + 1), v_next = vel(k + 1);
     const Segment above = segment(line, p_cur, p_next, v_cur, v_next);
@@ -120,8 +121,8 @@ FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const d
   }
   // The fairlead node: what the top segment and the node's own half share pass to the body.
   const Vector3d q = below.q;
-  out.fairlead_tension = below.force;
   out.force = -below.force * q + node_load(line, rf, vf, q, water ? water + 3 * n : nullptr, 0.5);
+  out.fairlead_tension = out.force.norm();  // what the fairlead holds, as the catenary's √(H² + V²)
   const Eigen::Matrix3d qq = q * q.transpose();
   out.mass = 0.5 * (line.mass * Eigen::Matrix3d::Identity() + line.added_normal * (Eigen::Matrix3d::Identity() - qq) + line.added_tangential * qq);
   return out;

@@ -37,7 +37,9 @@ LumpedLine make_lumped_line(const LineProperties& p, const Eigen::Vector3d& anch
 struct FairleadLoad {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Matrix3d mass = Eigen::Matrix3d::Zero();
-  double fairlead_tension = 0.0, anchor_tension = 0.0;  // top and bottom segments' T + damping (N)
+  // |force| the fairlead and the anchor hold: the end segment's tension and damping with its end node's half
+  // share of weight, drag and seabed (as the catenary's √(H² + V²) at its ends), without the node's inertia (N).
+  double fairlead_tension = 0.0, anchor_tension = 0.0;
 };
 
 // The free nodes' accelerations (model.md §10) for positions r and velocities v (3 per free node), the
