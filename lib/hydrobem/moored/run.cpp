@@ -4,6 +4,7 @@
 
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/moored/equilibrium.hpp"
 
 namespace hydrobem {
 
@@ -101,6 +102,17 @@ Inputs MooredDriver::next(const SimulationCase& c, const Inputs& now, const Outp
   Inputs in = inputs_at(c, t_next);
   if (s_.body_free) in.body = rotor_kinematics(s_, x_);
   return in;
+}
+
+bool MooredDriver::steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) {
+  if (!s_.body_free) return false;  // lines on a prescribed body: the rotor's own steady state
+  MooredCase m = *s_.mc;
+  m.sim.pitch = Schedule::constant(c.pitch.at(t));
+  const RotorSpeedRule rule = c.rotor_dof ? RotorSpeedRule{RotorSpeedRule::Kind::generator, 0.0}
+                                          : RotorSpeedRule{RotorSpeedRule::Kind::rpm, c.rotor_speed.at(t)};
+  const Equilibrium e = moored_equilibrium(m, c.current_speed.at(t), rule, m.body->start.position, m.body->start.attitude);
+  omega = e.omega, power = e.rotor.power, thrust = e.rotor.thrust, converged = e.converged;
+  return true;
 }
 
 std::vector<double> MooredDriver::row(const Outputs& o) {

@@ -21,6 +21,8 @@ class MooredDriver final : public InputsDriver {
   MooredDriver(const MooredSystem& s, const Eigen::Vector3d& position, const Eigen::Quaterniond& attitude);
   Inputs start(const SimulationCase& c) override;
   Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) override;
+  // The moored equilibrium at the conditions of time t (the free body's steady state), from the body's start.
+  bool steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) override;
   // The extra channels at the state's time, the rotor's outputs `o` being those of that time.
   std::vector<double> row(const Outputs& o);
   const MooredState& state() const { return x_; }

@@ -68,17 +68,22 @@ std::vector<EventSummary> schedule_events(const SimulationCase& c) {
 
 namespace {
 
-// The steady targets of an event at time t: power and thrust at the new conditions.
+// The steady targets of an event at time t: power and thrust at the new conditions (the driver's steady state
+// when it has one: a moored body's equilibrium, model.md §10).
 void set_targets(const SimulationCase& c, EventSummary& e, std::vector<ResponseTracker>& trackers, double t_end,
-                 bool include_end) {
-  e.steady_omega = c.rotor_dof ? free_rotor_equilibrium(c, e.time) : c.rotor_speed.at(e.time);
+                 bool include_end, InputsDriver* driver) {
   double power = std::nan(""), thrust = std::nan("");
-  if (!std::isnan(e.steady_omega)) {
-    const RotorPerformance p = steady_at(c, e.time, e.steady_omega);
-    e.steady_converged = p.converged();
-    power = p.power, thrust = p.thrust;
+  if (driver && driver->steady(c, e.time, e.steady_omega, power, thrust, e.steady_converged)) {
+    if (!e.steady_converged) power = thrust = std::nan("");
   } else {
-    e.steady_converged = false;
+    e.steady_omega = c.rotor_dof ? free_rotor_equilibrium(c, e.time) : c.rotor_speed.at(e.time);
+    if (!std::isnan(e.steady_omega)) {
+      const RotorPerformance p = steady_at(c, e.time, e.steady_omega);
+      e.steady_converged = p.converged();
+      power = p.power, thrust = p.thrust;
+    } else {
+      e.steady_converged = false;
+    }
   }
   trackers.emplace_back(e.time, t_end, include_end, power);
   trackers.emplace_back(e.time, t_end, include_end, thrust);
@@ -104,11 +109,11 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks, Input
   sum.has_start_up = c.initial_wake == InitialWake::zero;
   if (sum.has_start_up) {
     const double t_end = sum.events.empty() ? end : sum.events.front().time;
-    set_targets(c, sum.start_up, trackers, t_end, sum.events.empty());
+    set_targets(c, sum.start_up, trackers, t_end, sum.events.empty(), driver);
   }
   for (std::size_t k = 0; k < sum.events.size(); ++k) {
     const bool last = k + 1 == sum.events.size();
-    set_targets(c, sum.events[k], trackers, last ? end : sum.events[k + 1].time, last);
+    set_targets(c, sum.events[k], trackers, last ? end : sum.events[k + 1].time, last, driver);
   }
 
   const Parameters p = make_parameters(c);

@@ -27,6 +27,12 @@ class InputsDriver {
   virtual Inputs start(const SimulationCase& c) = 0;  // at t = 0
   // At t_next, from the inputs and the outputs (rotor loads) at the step's start.
   virtual Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) = 0;
+  // The steady state the conditions of time t lead to, for the summary's event targets: rotor speed,
+  // power and thrust (false: use the steady solution at the case's nominal pose, steady_at).
+  virtual bool steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) {
+    (void)c, (void)t, (void)omega, (void)power, (void)thrust, (void)converged;
+    return false;
+  }
 };
 
 SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks = {}, InputsDriver* driver = nullptr);
