@@ -63,7 +63,6 @@ def tables(out):
     lines.append("| line tension settled (kN) | - | %.3f |" % (T[0] / 1e3))
     lines.append("| body x, z settled (m) | - | %.3f, %.3f |" % (stats(d, "body_x_m", 240, 300)[0], stats(d, "body_z_m", 240, 300)[0]))
     lines.append("| shaft torque settled (N m) | - | %.1f |" % q)
-    lines.append("| wall time (s) | - | %.1f |" % s["wall_time_s"])
     lines.append("")
     lines.append("Speed (m/s) at TSR 4.1: depth (m), pitch and roll (deg), line tension (kN), power (kW), converged:\n")
     lines.append("| BCMs | " + " | ".join("%.1f m/s" % u for u in (1.0, 1.6, 2.0, 2.5)) + " |")
@@ -83,7 +82,7 @@ def tables(out):
     lines.append("")
     r = read(os.path.join(out, "oct_rpm_step.csv"))
     ev = json.load(open(os.path.join(out, "oct_rpm_step.summary.json")))["events"][0]
-    lines.append("rpm step 41.76 -> 20.37 at 20 s: power %.3f -> %.3f kW (steady at the nominal pose %.3f kW; within 1 %% after %s s),"
+    lines.append("rpm step 41.76 -> 20.37 at 20 s: power %.3f -> %.3f kW (the moored equilibrium's %.3f kW; within 1 %% after %.2f s),"
                  " tension %.3f -> %.3f kN, roll %.2f -> %.2f deg, depth %.2f -> %.2f m" % (
                      stats(r, "power_W", 15, 20)[0] / 1e3, stats(r, "power_W", 70, 80)[0] / 1e3, ev["power_W"]["steady"] / 1e3,
                      ev["power_W"]["settling_time_1pct_s"], stats(r, "line_cable_fairlead_tension_N", 15, 20)[0] / 1e3,
