@@ -121,10 +121,10 @@ TEST_CASE("waves of zero height give the current-only run bit for bit", "[unstea
   c.yaw = Schedule::constant(10.0 * deg);
   c.env.profile.kind = ProfileKind::power_law;
   std::vector<Outputs> plain, zero;
-  simulate(c, {[&](const Outputs& o) { plain.push_back(o); }, {}});
+  simulate(c, {[&](const Outputs& o) { plain.push_back(o); }, {}, {}});
   c.waves = study_waves(30.0);
   c.waves->height = 0.0;
-  simulate(c, {[&](const Outputs& o) { zero.push_back(o); }, {}});
+  simulate(c, {[&](const Outputs& o) { zero.push_back(o); }, {}, {}});
   REQUIRE(plain.size() == zero.size());
   REQUIRE(plain.size() > 100u);
   for (std::size_t i = 0; i < plain.size(); ++i) REQUIRE(std::memcmp(plain[i].value.data(), zero[i].value.data(), sizeof(plain[i].value)) == 0);
@@ -138,7 +138,7 @@ TEST_CASE("the hub channels follow a regular wave at the hub", "[unsteady][waves
   w.period = 9.0;
   c.waves = w;
   std::vector<Outputs> rows;
-  simulate(c, {[&](const Outputs& o) { rows.push_back(o); }, {}});
+  simulate(c, {[&](const Outputs& o) { rows.push_back(o); }, {}, {}});
   const double omega = 2 * pi / 9.0, h = 50.0, g = c.env.fluid.gravity;
   const double k = test::wavenumber_newton(omega, h, g);  // ω² = g k tanh(kh)
   const double z = -20.0;
@@ -174,7 +174,7 @@ TEST_CASE("hub and distributed sampling converge as the wavelength grows against
       simulate(c, {[&](const Outputs& o) {
                      if (o[Channel::time] >= 2.0 * period) power.push_back(o[Channel::power]), thrust.push_back(o[Channel::thrust]);
                    },
-                   {}});
+                   {}, {}});
       std_p[sampling] = stats(power).std;
       std_t[sampling] = stats(thrust).std;
       k = make_parameters(c).waves.all.components.at(0).k;
@@ -282,7 +282,7 @@ TEST_CASE("under a crest the cavitation margin is the current-only margin at the
     simulate(c, {[&](const Outputs& o) {
                    if (std::fabs(o[Channel::time] - t) < 1e-9) m = o[Channel::min_cavitation_margin];
                  },
-                 {}});
+                 {}, {}});
     return m;
   };
   SimulationCase c = test::constant_case("rm1", 2.0, 7.0, 0.05, T, 12);

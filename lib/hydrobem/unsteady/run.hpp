@@ -13,9 +13,9 @@
 namespace hydrobem {
 
 struct RunHooks {
-  std::function<void(const Outputs&)> step;                  // every step, from step 0, before `row`
   std::function<void(const Outputs&)> row;                   // every time.output_every steps, from step 0
   std::function<void(long done, long total)> progress;       // every few hundred steps
+  std::function<void(const Outputs&)> step;                  // every step, from step 0, before `row`
 };
 
 // What moves the rotor's inputs from step to step. Without one, the case's schedules and prescribed motion
