@@ -73,7 +73,6 @@ TEST_CASE("lumped-mass line: at rest it converges to the catenary as the segment
     const double t = rest.load.force.norm();
     error.push_back(std::fabs(t / t_ref - 1.0));
     INFO(n << " segments: fairlead tension " << t << " N against the catenary's " << t_ref << " N");
-    CHECK(true);
     // The fairlead node's force points back along the line, as the catenary's.
     CHECK((rest.load.force.normalized() - ref.on_fairlead.normalized()).norm() < 5e-3);
   }

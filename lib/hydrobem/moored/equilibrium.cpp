@@ -157,17 +157,7 @@ class Balance {
     else if (rule_.kind == RotorSpeedRule::Kind::tsr) out.omega = rule_.value * per_tsr;
     else {  // the generator's balance, counted up from standstill (as free_rotor_equilibrium)
       const Generator& g = c.rotor_dof->generator;
-      const auto f = [&](double omega) { return solve_at(omega).torque - g.torque_at(omega); };
-      double lo = 0.25 * per_tsr, flo = f(lo);
-      out.omega = std::nan("");
-      for (double tsr = 0.5; tsr <= 20.0; tsr += 0.25) {
-        const double hi = tsr * per_tsr, fhi = f(hi);
-        if (flo > 0.0 && fhi <= 0.0) {
-          out.omega = brent(f, lo, hi, flo, fhi, 1e-12 * hi).x;
-          break;
-        }
-        lo = hi, flo = fhi;
-      }
+      out.omega = first_torque_balance([&](double omega) { return solve_at(omega).torque - g.torque_at(omega); }, per_tsr, 1e-12);
       if (std::isnan(out.omega)) out.omega = 0.0;  // no balance below λ = 20: parked
     }
     out.rotor = solve_at(out.omega);

@@ -1,7 +1,9 @@
 #pragma once
 // The rotor speed degree of freedom (model.md §7 item 8): I dΩ/dt = Q − Q_gen(Ω).
+#include <cmath>
 #include <vector>
 
+#include "hydrobem/core/brent.hpp"
 #include "hydrobem/core/interp.hpp"
 
 namespace hydrobem {
@@ -28,5 +30,19 @@ struct RotorDof {
   double inertia = 0.0;        // kg m² about the shaft (> 0)
   Generator generator;
 };
+
+// A free rotor's steady speed (model.md §7 item 8): the first Ω, counted up from standstill in steps of
+// λ 0.25 up to λ 20, at which the net torque f(Ω) = Q(Ω) − Q_gen(Ω) falls through zero, refined by Brent's method
+// to rel_tol·Ω; NaN when there is none. per_tsr: Ω per unit λ (U/R).
+template <class NetTorque>
+double first_torque_balance(NetTorque&& f, double per_tsr, double rel_tol) {
+  double lo = 0.25 * per_tsr, flo = f(lo);
+  for (double tsr = 0.5; tsr <= 20.0; tsr += 0.25) {
+    const double hi = tsr * per_tsr, fhi = f(hi);
+    if (flo > 0.0 && fhi <= 0.0) return brent(f, lo, hi, flo, fhi, rel_tol * hi).x;
+    lo = hi, flo = fhi;
+  }
+  return std::nan("");
+}
 
 }  // namespace hydrobem

@@ -29,14 +29,7 @@ double free_rotor_equilibrium(const SimulationCase& c, double t) {
   if (!c.rotor_dof) return std::nan("");
   const Generator& g = c.rotor_dof->generator;
   const double per_tsr = c.current_speed.at(t) / c.rotor.disc_radius();
-  const auto f = [&](double omega) { return steady_at(c, t, omega).torque - g.torque_at(omega); };
-  double lo = 0.25 * per_tsr, flo = f(lo);
-  for (double tsr = 0.5; tsr <= 20.0; tsr += 0.25) {
-    const double hi = tsr * per_tsr, fhi = f(hi);
-    if (flo > 0.0 && fhi <= 0.0) return brent(f, lo, hi, flo, fhi, 1e-10 * hi).x;
-    lo = hi, flo = fhi;
-  }
-  return std::nan("");
+  return first_torque_balance([&](double omega) { return steady_at(c, t, omega).torque - g.torque_at(omega); }, per_tsr, 1e-10);
 }
 
 std::vector<EventSummary> schedule_events(const SimulationCase& c) {
