@@ -1,23 +1,27 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets (issue 18) on their committed corpora, JOBS at a time:
 #   tests/fuzz/run.sh [--build DIR] [--seconds S | --runs N] [--jobs J] [TARGET...]
-# defaults: build-fuzz, 30 s per target, 2 jobs, every target. New inputs go to DIR/fuzz-corpus/TARGET (not
+# defaults: build-fuzz, 30 s per target, 2 jobs, every target; --seconds and --runs together stop at whichever comes
+# first. New inputs go to DIR/fuzz-corpus/TARGET (not
 # committed); an input that fails is kept as DIR/fuzz-findings/TARGET-*. Prints one line per target and exits
 # non-zero when any target found something. Configure the build with
 #   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DHYDROBEM_FUZZ=ON -DHYDROBEM_BUILD_TESTS=OFF -DHYDROBEM_BUILD_BENCH=OFF
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-build=build-fuzz limit=(-max_total_time=30) jobs=2 targets=()
+build=build-fuzz seconds=30 runs= jobs=2 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build) build=$2; shift 2 ;;
-    --seconds) limit=(-max_total_time="$2"); shift 2 ;;
-    --runs) limit=(-runs="$2"); shift 2 ;;
+    --seconds) seconds=$2; seconds_given=1; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     -*) echo "usage: tests/fuzz/run.sh [--build DIR] [--seconds S | --runs N] [--jobs J] [TARGET...]" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
+limit=()
+[ -n "$runs" ] && limit+=(-runs="$runs")
+[ -z "$runs" ] || [ -n "${seconds_given:-}" ] && limit+=(-max_total_time="$seconds")
 [ ${#targets[@]} -eq 0 ] && targets=($(ls tests/fuzz/corpus))
 mkdir -p "$build/fuzz-corpus" "$build/fuzz-findings" "$build/fuzz-logs"
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "hydrobem/core/rk4.hpp"
 #include "hydrobem/mooring/catenary.hpp"
@@ -237,5 +238,59 @@ TEST_CASE("lumped-mass line: the step limit is where RK4 stops holding the line"
     INFO("BA " << ba << ": limit " << limit << " s");
     CHECK_FALSE(grows(0.95 * limit));
     CHECK(grows(1.3 * limit));
+  }
+}
+
+// The kernel evaluates all nodes at once (structure of arrays); here each node's balance of model.md §10 is
+// written out on its own, with the node mass matrix solved as a 3 × 3 system, on a line tangled enough to
+// reach every branch: taut and slack segments, nodes below the seabed, a current, a moving fairlead.
+TEST_CASE("lumped-mass line: every node's acceleration is its own force balance over its mass matrix", "[mooring][lumped]") {
+  LineProperties p = example_line(12);
+  p.ca_normal = 1.0, p.ca_tangential = 0.3, p.cd_normal = 1.2, p.cd_tangential = 0.05;
+  Fluid water;
+  const Seabed bed{50.0, 3e6, 3e5};
+  const Vector3d anchor(-100.0, 0.0, -50.0), rf(0.0, 1.0, -2.0), vf(0.3, -0.2, 0.1);
+  for (const bool compression : {false, true}) {
+    LumpedLine line = make_lumped_line(p, anchor, water, bed);
+    line.compression = compression;
+    const int n = line.free_nodes();
+    std::vector<double> r(3 * n), v(3 * n), u(3 * (n + 1)), a(3 * n);
+    for (int k = 0; k < n; ++k) {
+      const double s = (k + 1.0) / (n + 1.0);
+      const Vector3d x = anchor + s * (rf - anchor) + Vector3d(3.0 * std::sin(7.0 * k), 2.0 * std::cos(5.0 * k), -4.0 * std::sin(3.0 * k) - (k < 2 ? 6.0 : 0.0));  // the first two under the bed
+      for (int c = 0; c < 3; ++c) r[3 * k + c] = x[c], v[3 * k + c] = 0.4 * std::sin(k + 2.0 * c);
+    }
+    for (int k = 0; k <= n; ++k) u[3 * k] = 1.5, u[3 * k + 1] = 0.2 * std::cos(k), u[3 * k + 2] = 0.05;
+    line_accelerations(line, r.data(), v.data(), rf, vf, u.data(), a.data());
+    const double ell = p.length / p.segments, area = pi * p.diameter * p.diameter / 4.0;
+    const auto pos = [&](int k) { return k == 0 ? anchor : k == n + 1 ? rf : Vector3d(r.data() + 3 * (k - 1)); };
+    const auto vel = [&](int k) { return k == 0 ? Vector3d::Zero() : k == n + 1 ? vf : Vector3d(v.data() + 3 * (k - 1)); };
+    // segment i from node i−1 to i (model.md's numbering): tension EA(λ/l − 1) if taut, damping BA λ̇/l
+    const auto segment = [&](int i) {
+      const Vector3d d = pos(i) - pos(i - 1);
+      const double lambda = d.norm(), rate = d.dot(vel(i) - vel(i - 1)) / lambda;
+      const double tension = lambda > ell || compression ? p.ea * (lambda / ell - 1.0) : 0.0;
+      return Vector3d((tension + p.ba * rate / ell) * d / lambda);
+    };
+    int below = 0, slack = 0;
+    for (int k = 1; k <= n; ++k) {
+      const Vector3d t = (pos(k + 1) - pos(k - 1)).normalized();
+      const Vector3d rel = Vector3d(u.data() + 3 * (k - 1)) - vel(k);
+      const Vector3d rt = rel.dot(t) * t, rn = rel - rt;
+      Vector3d f = segment(k + 1) - segment(k);
+      f += 0.5 * water.density * p.cd_normal * p.diameter * ell * rn.norm() * rn;
+      f += 0.5 * water.density * p.cd_tangential * pi * p.diameter * ell * rt.norm() * rt;
+      f.z() -= (p.mass_per_length - water.density * area) * water.gravity * ell;
+      const double z = pos(k).z();
+      if (z < -bed.depth) f.z() += (bed.stiffness * (-bed.depth - z) - bed.damping * vel(k).z()) * p.diameter * ell, ++below;
+      if ((pos(k) - pos(k - 1)).norm() < ell) ++slack;
+      const Eigen::Matrix3d tt = t * t.transpose();
+      const Eigen::Matrix3d m = p.mass_per_length * ell * Eigen::Matrix3d::Identity() +
+                                water.density * area * ell * (p.ca_normal * (Eigen::Matrix3d::Identity() - tt) + p.ca_tangential * tt);
+      const Vector3d expected = m.lu().solve(f), got(a.data() + 3 * (k - 1));
+      CHECK((got - expected).norm() <= 1e-11 * expected.norm() + 1e-12);
+    }
+    CHECK(below > 0);  // the branches were reached
+    CHECK(slack > 0);
   }
 }

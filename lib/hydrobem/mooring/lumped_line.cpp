@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 
 #include <Eigen/LU>
 
@@ -37,22 +38,6 @@ LumpedLine make_lumped_line(const LineProperties& p, const Vector3d& anchor, con
 }
 
 namespace {
-
-// Segment tension plus internal damping along its unit tangent q, and the scalar T + BA λ̇/l.
-struct Segment {
-  Vector3d q = Vector3d::Zero();
-  double force = 0.0;
-};
-Segment segment(const LumpedLine& line, const Vector3d& a, const Vector3d& b, const Vector3d& va, const Vector3d& vb) {
-  Segment s;
-  const Vector3d d = b - a;
-  const double length = d.norm();
-  if (!(length > 0.0)) return s;  // coincident nodes: no direction, no force
-  s.q = d * (1.0 / length);
-  const double tension = length > line.l || line.compression ? line.ea * (length / line.l - 1.0) : 0.0;  // no compression
-  s.force = tension + line.ba_per_l * s.q.dot(vb - va);
-  return s;
-}
 
 // A node's weight, drag and seabed contact (model.md §10), `share` of a free node's (½ at the fairlead).
 Vector3d node_load(const LumpedLine& line, const Vector3d& x, const Vector3d& v, const Vector3d& tangent, const double* water,
@@ -97,31 +82,87 @@ FairleadLoad static_forces(const LumpedLine& line, const double* r, const Vector
 
 }  // namespace
 
+namespace {
+
+// The kernel's arrays, one per coordinate (structure of arrays, so Eigen evaluates two or four nodes per
+// instruction: the square roots and divisions are most of the cost), kept per thread so that no call
+// allocates. Nodes 0 … n+1 run anchor to fairlead; segment j joins node j to j+1; the node arrays below
+// them hold the free nodes 1 … n.
+struct LineScratch {
+  Eigen::ArrayXd x, y, z, vx, vy, vz;                        // nodes 0 … n+1
+  Eigen::ArrayXd qx, qy, qz, f, length, inv;                 // segments: unit direction, T + BA λ̇/l
+  Eigen::ArrayXd tx, ty, tz, ux, uy, uz, along, cn, fx, fy, fz;  // free nodes: tangent, relative water, loads
+  void resize(Eigen::Index n) {
+    for (Eigen::ArrayXd* a : {&x, &y, &z, &vx, &vy, &vz}) a->resize(n + 2);
+    for (Eigen::ArrayXd* a : {&qx, &qy, &qz, &f, &length, &inv}) a->resize(n + 1);
+    for (Eigen::ArrayXd* a : {&tx, &ty, &tz, &ux, &uy, &uz, &along, &cn, &fx, &fy, &fz}) a->resize(n);
+  }
+};
+
+}  // namespace
+
 FairleadLoad line_accelerations(const LumpedLine& line, const double* r, const double* v, const Vector3d& rf, const Vector3d& vf,
                                 const double* water, double* accel) {
+  using Eigen::ArrayXd;
   const int n = line.free_nodes();
-  const auto pos = [&](int k) { return k == 0 ? line.anchor : k == n + 1 ? rf : Vector3d(r + 3 * (k - 1)); };
-  const auto vel = [&](int k) { return k == 0 ? Vector3d::Zero() : k == n + 1 ? vf : Vector3d(v + 3 * (k - 1)); };
-  // M = α I + β t tᵀ (mass, added mass normal and along the node's tangent); M⁻¹ by Sherman–Morrison.
-  const double alpha = line.mass + line.added_normal, beta = line.added_tangential - line.added_normal;
-  const double beta_ratio = beta / (alpha + beta), inv_alpha = 1.0 / alpha;
+  thread_local LineScratch w;
+  w.resize(n);
+  w.x[0] = line.anchor.x(), w.y[0] = line.anchor.y(), w.z[0] = line.anchor.z();
+  w.vx[0] = w.vy[0] = w.vz[0] = 0.0;
+  for (int k = 0; k < n; ++k) {
+    w.x[k + 1] = r[3 * k], w.y[k + 1] = r[3 * k + 1], w.z[k + 1] = r[3 * k + 2];
+    w.vx[k + 1] = v[3 * k], w.vy[k + 1] = v[3 * k + 1], w.vz[k + 1] = v[3 * k + 2];
+  }
+  w.x[n + 1] = rf.x(), w.y[n + 1] = rf.y(), w.z[n + 1] = rf.z();
+  w.vx[n + 1] = vf.x(), w.vy[n + 1] = vf.y(), w.vz[n + 1] = vf.z();
+  // Segments: length, direction, tension (none in compression unless the rest solve asks) and internal
+  // damping on λ̇ = q·(v_b − v_a); coincident nodes have no direction and no force.
+  const int ns = n + 1;
+  w.qx = w.x.tail(ns) - w.x.head(ns), w.qy = w.y.tail(ns) - w.y.head(ns), w.qz = w.z.tail(ns) - w.z.head(ns);
+  w.length = (w.qx.square() + w.qy.square() + w.qz.square()).sqrt();
+  w.inv = (w.length > 0.0).select(w.length.inverse(), 0.0);
+  w.qx *= w.inv, w.qy *= w.inv, w.qz *= w.inv;
+  const double floor = line.compression ? -std::numeric_limits<double>::infinity() : 0.0;
+  w.f = (w.length > 0.0).select((line.ea * (w.length / line.l - 1.0)).max(floor), 0.0) +
+        line.ba_per_l * (w.qx * (w.vx.tail(ns) - w.vx.head(ns)) + w.qy * (w.vy.tail(ns) - w.vy.head(ns)) + w.qz * (w.vz.tail(ns) - w.vz.head(ns)));
   FairleadLoad out;
-  Vector3d p_prev = line.anchor, p_cur = pos(1), v_cur = vel(1);
-  Segment below = segment(line, p_prev, p_cur, Vector3d::Zero(), v_cur);
   // What the anchor holds: the bottom segment and its node's half share (as the catenary's √(H² + V_a²)).
-  out.anchor_tension = (below.force * below.q + node_load(line, line.anchor, Vector3d::Zero(), below.q, nullptr, 0.5)).norm();
-  for (int k = 1; k <= n; ++k) {
-    const Vector3d p_next = pos(k + 1), v_next = vel(k + 1);
-    const Segment above = segment(line, p_cur, p_next, v_cur, v_next);
-    const Vector3d t = tangent_of(p_prev, p_next);
-    const Vector3d f = above.force * above.q - below.force * below.q + node_load(line, p_cur, v_cur, t, water ? water + 3 * (k - 1) : nullptr, 1.0);
-    const Vector3d a = (f - beta_ratio * t.dot(f) * t) * inv_alpha;
-    for (int c = 0; c < 3; ++c) accel[3 * (k - 1) + c] = a[c];
-    p_prev = p_cur, p_cur = p_next, v_cur = v_next, below = above;
+  const Vector3d q0(w.qx[0], w.qy[0], w.qz[0]);
+  out.anchor_tension = (w.f[0] * q0 + node_load(line, line.anchor, Vector3d::Zero(), q0, nullptr, 0.5)).norm();
+  if (n > 0) {
+    // Free nodes: the tangent (node k−1 to k+1); drag on the water's velocity relative to the node, split
+    // across and along it (|u_t| = |u·t|); net weight; seabed. Then M⁻¹ by Sherman–Morrison, M = α I + β t tᵀ.
+    w.tx = w.x.tail(n) - w.x.head(n), w.ty = w.y.tail(n) - w.y.head(n), w.tz = w.z.tail(n) - w.z.head(n);
+    w.cn = (w.tx.square() + w.ty.square() + w.tz.square()).sqrt();
+    w.cn = (w.cn > 0.0).select(w.cn.inverse(), 0.0);
+    w.tx *= w.cn, w.ty *= w.cn, w.tz *= w.cn;
+    const auto vx = w.vx.segment(1, n), vy = w.vy.segment(1, n), vz = w.vz.segment(1, n);
+    if (water) {
+      const Eigen::Map<const ArrayXd, 0, Eigen::InnerStride<3>> wx(water, n), wy(water + 1, n), wz(water + 2, n);
+      w.ux = wx - vx, w.uy = wy - vy, w.uz = wz - vz;
+    } else {
+      w.ux = -vx, w.uy = -vy, w.uz = -vz;
+    }
+    w.along = w.ux * w.tx + w.uy * w.ty + w.uz * w.tz;
+    w.ux -= w.along * w.tx, w.uy -= w.along * w.ty, w.uz -= w.along * w.tz;  // now the normal part u_n
+    w.cn = line.drag_normal * (w.ux.square() + w.uy.square() + w.uz.square()).sqrt();
+    w.along = line.drag_tangential * w.along.abs() * w.along;  // now the axial drag
+    w.fx = w.f.tail(n) * w.qx.tail(n) - w.f.head(n) * w.qx.head(n) + w.cn * w.ux + w.along * w.tx;
+    w.fy = w.f.tail(n) * w.qy.tail(n) - w.f.head(n) * w.qy.head(n) + w.cn * w.uy + w.along * w.ty;
+    w.fz = w.f.tail(n) * w.qz.tail(n) - w.f.head(n) * w.qz.head(n) + w.cn * w.uz + w.along * w.tz - line.net_weight;
+    if (line.bed) {
+      const auto below = -line.bed_depth - w.z.segment(1, n);
+      w.fz += (below > 0.0).select(line.bed_stiffness * below - line.bed_damping * vz, 0.0);
+    }
+    const double alpha = line.mass + line.added_normal, beta = line.added_tangential - line.added_normal;
+    const double beta_ratio = beta / (alpha + beta), inv_alpha = 1.0 / alpha;
+    w.cn = beta_ratio * (w.tx * w.fx + w.ty * w.fy + w.tz * w.fz);  // now β/(α+β) t·f
+    Eigen::Map<ArrayXd, 0, Eigen::InnerStride<3>> ax(accel, n), ay(accel + 1, n), az(accel + 2, n);
+    ax = (w.fx - w.cn * w.tx) * inv_alpha, ay = (w.fy - w.cn * w.ty) * inv_alpha, az = (w.fz - w.cn * w.tz) * inv_alpha;
   }
   // The fairlead node: what the top segment and the node's own half share pass to the body.
-  const Vector3d q = below.q;
-  out.force = -below.force * q + node_load(line, rf, vf, q, water ? water + 3 * n : nullptr, 0.5);
+  const Vector3d q(w.qx[n], w.qy[n], w.qz[n]);
+  out.force = -w.f[n] * q + node_load(line, rf, vf, q, water ? water + 3 * n : nullptr, 0.5);
   out.fairlead_tension = out.force.norm();  // what the fairlead holds, as the catenary's √(H² + V²)
   const Eigen::Matrix3d qq = q * q.transpose();
   out.mass = 0.5 * (line.mass * Eigen::Matrix3d::Identity() + line.added_normal * (Eigen::Matrix3d::Identity() - qq) + line.added_tangential * qq);
