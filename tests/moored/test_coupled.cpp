@@ -83,3 +83,48 @@ TEST_CASE("coupled: the OCT's equilibrium roll is the hydrostatic balance of its
   INFO("roll " << roll << " deg against asin(Q/K) = " << expected << " deg (Q " << e.rotor.torque << " N m, K " << K << " N m/rad)");
   CHECK(roll == Approx(expected).epsilon(0.01));
 }
+
+// The rotor steps with the body's pose predicted by one RK4 step of the body alone, each line's pull frozen
+// (model.md §10; the body and lines advance beside the rotor). Against the pose the integration then reaches,
+// over the first 2 s of a release from the equilibrium moved 0.1 m and rolled 5°: the error is the frozen pull's,
+// so it falls as dt³ in position and dt² in velocity (Taylor: δr = ⅙ (Ḟ/M) dt³), and at the run's 0.01 s it is
+// far below what the rotor resolves (a velocity error of 1e-3 of the current's 1.6 m/s).
+TEST_CASE("coupled: the predicted pose the rotor steps with is the integrated one to O(dt^3) in position, O(dt^2) in velocity",
+          "[moored][coupled]") {
+  for (LineModel model : {LineModel::catenary, LineModel::lumped_mass}) {
+    const MooredCase mc = oct_case(model);
+    const Equilibrium e = moored_equilibrium(mc, 1.6, case_speed_rule(mc), mc.body->start.position, mc.body->start.attitude);
+    REQUIRE(e.converged);
+    const MooredSystem s = make_moored_system(mc);
+    HeldLoads held;
+    held.rotor << e.rotor.thrust, 0.0, 0.0, e.rotor.torque, 0.0, 0.0;
+    held.omega = e.omega;
+    struct Errors {
+      double position = 0.0, angle = 0.0, velocity = 0.0;
+    };
+    const auto run = [&](double dt) {
+      const Eigen::Quaterniond rolled = e.attitude * Eigen::Quaterniond(Eigen::AngleAxisd(5.0 * deg, Vector3d::UnitX()));
+      MooredState x = initial_moored_state(s, e.position + Vector3d(0.1, 0.0, 0.1), rolled);
+      Rk4Workspace w;
+      Errors worst;
+      for (int n = 0; n < static_cast<int>(std::lround(2.0 / dt)); ++n) {
+        const BodyPose predicted = predict_pose(s, x, held, dt);
+        advance_moored(s, x, held, dt, w);
+        const BodyPose reached = body_pose(s, x);
+        worst.position = std::max(worst.position, (predicted.position - reached.position).norm());
+        worst.angle = std::max(worst.angle, predicted.attitude.angularDistance(reached.attitude));
+        worst.velocity = std::max(worst.velocity, (predicted.velocity - reached.velocity).norm());
+      }
+      return worst;
+    };
+    const Errors coarse = run(0.01), fine = run(0.005);
+    INFO((model == LineModel::catenary ? "catenary" : "lumped-mass") << ": at dt 0.01 s position " << coarse.position << " m, angle "
+                                                                        << coarse.angle << " rad, velocity " << coarse.velocity
+                                                                        << " m/s; at 0.005 s " << fine.position << ", " << fine.angle
+                                                                        << ", " << fine.velocity);
+    CHECK(coarse.velocity < 1e-3 * 1.6);
+    CHECK(coarse.position < 1e-3 * 1.6 * 0.01);
+    CHECK(coarse.position / fine.position > 6.0);  // 8 for dt³
+    CHECK(coarse.velocity / fine.velocity > 3.0);  // 4 for dt²
+  }
+}

@@ -116,60 +116,91 @@ void catenary_failed(std::size_t k, const CatenaryLoads& c) {
 
 }  // namespace
 
-void moored_rates(const MooredSystem& s, double t, const double* y, const HeldLoads& held, double* dydt) {
+namespace {
+
+// A line's pull on the body at its fairlead (earth frame) and, for a lumped line, its fairlead node's mass
+// (earth axes), which the body carries.
+struct Pull {
+  Vector3d force = Vector3d::Zero();
+  Matrix3d mass = Matrix3d::Zero();
+};
+
+// The body's rates (r_O, q, ν) under the held rotor and member loads, weight and buoyancy, Coriolis, the
+// spin's gyroscopic reaction and each line's pull (model.md §10). Held DOFs: their rows and columns become
+// identity rows with zero load, so their accelerations are zero.
+void body_rates(const MooredSystem& s, const double* y, const HeldLoads& held, const Pull* pulls, double* dydt) {
   const MooredCase& mc = *s.mc;
-  for (std::size_t i = 0; i < body_size; ++i) dydt[i] = 0.0;
+  const Quaterniond q = Quaterniond(y[3], y[4], y[5], y[6]).normalized();
+  const Vector3d vb(y + 7), w(y + 10);
+  Vector6d nu;
+  nu << vb, w;
   Matrix6d M = s.mass;
-  Vector6d F = Vector6d::Zero();
-  Quaterniond q = Quaterniond::Identity();
-  Vector3d vb = Vector3d::Zero(), w = Vector3d::Zero();
-  if (s.body_free) {
-    q = Quaterniond(y[3], y[4], y[5], y[6]).normalized();
-    vb = Vector3d(y + 7), w = Vector3d(y + 10);
-    Vector6d nu;
-    nu << vb, w;
-    F = held.rotor + held.members + weight_and_buoyancy(mc.body->rigid, q, s.fluid) - coriolis_centripetal(mc.body->rigid, nu);
-    F.tail<3>() -= w.cross(Vector3d(s.rotor_inertia * held.omega, 0.0, 0.0));  // the spin's gyroscopic reaction
-  }
+  Vector6d F = held.rotor + held.members + weight_and_buoyancy(mc.body->rigid, q, s.fluid) - coriolis_centripetal(mc.body->rigid, nu);
+  F.tail<3>() -= w.cross(Vector3d(s.rotor_inertia * held.omega, 0.0, 0.0));
   const Matrix3d R = q.toRotationMatrix();
   if (mc.mooring)
     for (std::size_t k = 0; k < mc.mooring->lines.size(); ++k) {
-      Vector3d rf, vf;
-      fairlead_of(s, t, y, k, rf, vf);
+      // The fairlead node moves with the body: its mass joins the body's, with its centripetal share.
       const Vector3d& xb = mc.mooring->lines[k].fairlead;
-      const int kind = s.line_kind[k];
-      if (kind >= 0) {
-        const LumpedLine& line = s.lumped[kind];
-        const std::size_t off = s.line_offset[kind], n3 = 3 * static_cast<std::size_t>(line.free_nodes());
-        for (std::size_t i = 0; i < n3; ++i) dydt[off + i] = y[off + n3 + i];
-        const double* water = held.line_water.empty() ? nullptr : held.line_water[kind].data();
-        const FairleadLoad L = line_accelerations(line, y + off, y + off + n3, rf, vf, water, dydt + off + n3);
-        if (s.body_free) {
-          // The fairlead node moves with the body: its mass joins the body's, with its centripetal share.
-          const Matrix3d mf = R.transpose() * L.mass * R;
-          const Vector3d fb = R.transpose() * L.force - mf * (w.cross(vb) + w.cross(w.cross(xb)));
-          F += point_load(xb, fb);
-          M += point_mass(xb, mf);
-        }
-      } else if (s.body_free) {
-        const CatenaryLoads c = catenary_loads(s.catenary[-1 - kind], mc.mooring->lines[k].anchor, rf);
-        if (!c.solution.converged()) catenary_failed(k, c);
-        F += point_load(xb, R.transpose() * c.on_fairlead);
-      }
+      const Matrix3d mf = R.transpose() * pulls[k].mass * R;
+      F += point_load(xb, R.transpose() * pulls[k].force - mf * (w.cross(vb) + w.cross(w.cross(xb))));
+      M += point_mass(xb, mf);
     }
-  if (!s.body_free) return;
-  // Held DOFs: their rows and columns become identity rows with zero load, so their accelerations are zero.
   const auto& freedom = mc.body->free;
   for (int k = 0; k < 6; ++k)
-    if (!freedom[k]) {
-      M.row(k).setZero(), M.col(k).setZero(), M(k, k) = 1.0, F[k] = 0.0;
-    }
+    if (!freedom[k]) M.row(k).setZero(), M.col(k).setZero(), M(k, k) = 1.0, F[k] = 0.0;
   const Vector6d nu_dot = M.ldlt().solve(F);
   const Vector3d r_dot = q * vb;
   const Quaterniond q_dot(0.5 * (q * Quaterniond(0.0, w.x(), w.y(), w.z())).coeffs());
   for (int i = 0; i < 3; ++i) dydt[i] = r_dot[i];
   dydt[3] = q_dot.w(), dydt[4] = q_dot.x(), dydt[5] = q_dot.y(), dydt[6] = q_dot.z();
   for (int i = 0; i < 6; ++i) dydt[7 + i] = nu_dot[i];
+}
+
+// Every line's pull at a state; a lumped line's node accelerations into dydt (its velocities too) when given.
+void line_pulls(const MooredSystem& s, double t, const double* y, const HeldLoads& held, Pull* pulls, double* dydt) {
+  const MooredCase& mc = *s.mc;
+  thread_local std::vector<double> scratch;
+  for (std::size_t k = 0; k < mc.mooring->lines.size(); ++k) {
+    Vector3d rf, vf;
+    fairlead_of(s, t, y, k, rf, vf);
+    const int kind = s.line_kind[k];
+    if (kind >= 0) {
+      const LumpedLine& line = s.lumped[kind];
+      const std::size_t off = s.line_offset[kind], n3 = 3 * static_cast<std::size_t>(line.free_nodes());
+      double* accel = dydt ? dydt + off + n3 : (scratch.resize(n3), scratch.data());
+      if (dydt)
+        for (std::size_t i = 0; i < n3; ++i) dydt[off + i] = y[off + n3 + i];
+      const double* water = held.line_water.empty() ? nullptr : held.line_water[kind].data();
+      const FairleadLoad L = line_accelerations(line, y + off, y + off + n3, rf, vf, water, accel);
+      pulls[k] = {L.force, L.mass};
+    } else if (s.body_free) {
+      const CatenaryLoads c = catenary_loads(s.catenary[-1 - kind], mc.mooring->lines[k].anchor, rf);
+      if (!c.solution.converged()) catenary_failed(k, c);
+      pulls[k] = {c.on_fairlead, Matrix3d::Zero()};
+    }
+  }
+}
+
+}  // namespace
+
+void moored_rates(const MooredSystem& s, double t, const double* y, const HeldLoads& held, double* dydt) {
+  for (std::size_t i = 0; i < body_size; ++i) dydt[i] = 0.0;
+  thread_local std::vector<Pull> pulls;
+  pulls.resize(s.line_kind.size());
+  if (s.mc->mooring) line_pulls(s, t, y, held, pulls.data(), dydt);
+  if (s.body_free) body_rates(s, y, held, pulls.data(), dydt);
+}
+
+BodyPose predict_pose(const MooredSystem& s, const MooredState& x, const HeldLoads& held, double dt) {
+  std::vector<Pull> pulls(s.line_kind.size());
+  if (s.mc->mooring) line_pulls(s, x.time, x.y.data(), held, pulls.data(), nullptr);
+  MooredState body;
+  body.time = x.time + dt;
+  body.y.assign(x.y.begin(), x.y.begin() + body_size);
+  Rk4Workspace w(body_size);
+  rk4_step(x.time, dt, body.y, w, [&](double, const double* y, double* d) { body_rates(s, y, held, pulls.data(), d); });
+  return body_pose(s, body);
 }
 
 MooredState initial_moored_state(const MooredSystem& s, const Vector3d& position, const Quaterniond& attitude) {
@@ -288,8 +319,7 @@ double body_energy(const MooredSystem& s, const MooredState& x) {
   return 0.5 * nu.dot(s.mass * nu) + hydrostatic_energy(s.mc->body->rigid, p.position, p.attitude, s.fluid);
 }
 
-BodyKinematics rotor_kinematics(const MooredSystem& s, const MooredState& x) {
-  const BodyPose p = body_pose(s, x);
+BodyKinematics rotor_kinematics(const MooredSystem& s, const BodyPose& p) {
   BodyKinematics k;
   k.moving = true;
   const Vector3d offset = p.position - Vector3d(0.0, 0.0, -s.water.hub_depth);

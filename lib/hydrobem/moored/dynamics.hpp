@@ -73,15 +73,21 @@ LoadBreakdown load_breakdown(const MooredSystem& s, const MooredState& x, const 
 // The state's time derivative (for tests and the equilibrium's residual: ν̇ and the lines' node accelerations).
 void moored_rates(const MooredSystem& s, double t, const double* y, const HeldLoads& held, double* dydt);
 
+// The free body's pose and velocity at t + dt, predicted by one RK4 step of the body alone under the held
+// loads, each line's pull frozen at x (the rotor's input for the step while the body and lines advance
+// beside it, as co-simulation couplings extrapolate a module's inputs; the frozen pull's error is O(dt³) in
+// position, O(dt²) in velocity).
+BodyPose predict_pose(const MooredSystem& s, const MooredState& x, const HeldLoads& held, double dt);
+
 // t → t + dt in sub_steps RK4 steps with the loads held; renormalises the attitude after each.
 void advance_moored(const MooredSystem& s, MooredState& x, const HeldLoads& held, double dt, Rk4Workspace& w);
 
 // The body's mechanical energy for the conservation check: ½ νᵀ M ν + weight and buoyancy's potential (J).
 double body_energy(const MooredSystem& s, const MooredState& x);
 
-// The rotor's kinematics at a state for the §7 inputs: offset from the reference hub position, rotation
+// The rotor's kinematics at a pose for the §7 inputs: offset from the reference hub position, rotation
 // (body → earth), hub velocity and angular velocity in body axes.
-BodyKinematics rotor_kinematics(const MooredSystem& s, const MooredState& x);
+BodyKinematics rotor_kinematics(const MooredSystem& s, const BodyPose& p);
 
 // Earth position and velocity of a body point (body frame) at the prescribed motion of time t (no free body).
 void prescribed_point(const MooredSystem& s, double t, const Eigen::Vector3d& x_body, Eigen::Vector3d& r, Eigen::Vector3d& v);

@@ -26,22 +26,29 @@ std::vector<std::string> moored_channel_names(const MooredCase& mc) {
 }
 
 MooredDriver::MooredDriver(const MooredSystem& s, const Vector3d& position, const Eigen::Quaterniond& attitude)
-    : s_(s), x_(initial_moored_state(s, position, attitude)), w_(s.size) {}
+    : s_(s), x_(initial_moored_state(s, position, attitude)), w_(s.size) {
+  refresh();
+}
 
 Inputs MooredDriver::start(const SimulationCase& c) {
   Inputs in = inputs_at(c, 0.0);
-  if (s_.body_free) in.body = rotor_kinematics(s_, x_);
+  if (s_.body_free) in.body = rotor_kinematics(s_, body_pose(s_, x_));
   return in;
 }
 
 HeldLoads MooredDriver::loads(const Outputs& o) const {
-  const MooredCase& mc = *s_.mc;
-  const SimulationCase& c = mc.sim;
-  HeldLoads h;
+  const SimulationCase& c = s_.mc->sim;
+  HeldLoads h = at_state_;
   h.omega = o[Channel::rpm];
   // The shaft passes the hydrodynamic torque when the speed is held, the generator's when the rotor is free.
   const double shaft = c.rotor_dof ? c.rotor_dof->generator.torque_at(h.omega) : o[Channel::torque];
   h.rotor << o[Channel::thrust], o[Channel::fy], o[Channel::fz], shaft, o[Channel::tilt_moment], o[Channel::yaw_moment];
+  return h;
+}
+
+void MooredDriver::refresh() {
+  const MooredCase& mc = *s_.mc;
+  HeldLoads h;
   const BodyPose pose = body_pose(s_, x_);
   const double t = x_.time;
   if (mc.body) {
@@ -77,7 +84,8 @@ HeldLoads MooredDriver::loads(const Outputs& o) const {
       water.insert(water.end(), {w.u.x(), w.u.y(), w.u.z()});
     }
   }
-  return h;
+  breakdown_ = load_breakdown(s_, x_, h);
+  at_state_ = std::move(h);
 }
 
 // The body stays submerged and the state finite (model.md §10): otherwise the run stops with the key to change.
@@ -96,12 +104,24 @@ void MooredDriver::check_state(double t) const {
 
 Inputs MooredDriver::next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) {
   if (!(held_time_ == now.time)) held_ = loads(now_out), held_time_ = now.time;
-  advance_moored(s_, x_, held_, t_next - now.time, w_);
-  x_.time = t_next;  // the sub-steps' sum, without its rounding
-  check_state(t_next);
+  pending_ = t_next;
   Inputs in = inputs_at(c, t_next);
-  if (s_.body_free) in.body = rotor_kinematics(s_, x_);
+  if (!s_.body_free) return in;  // the rotor's motion is prescribed: nothing to predict
+  in.body = rotor_kinematics(s_, predict_pose(s_, x_, held_, t_next - now.time));
   return in;
+}
+
+void MooredDriver::advance_to(double t) {
+  if (!(pending_ == t)) return;
+  advance_moored(s_, x_, held_, t - x_.time, w_);
+  x_.time = t;  // the sub-steps' sum, without its rounding
+  pending_ = std::nan("");
+  check_state(t);
+  refresh();
+}
+
+std::function<void()> MooredDriver::beside() {
+  return [this] { advance_to(pending_); };
 }
 
 bool MooredDriver::steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) {
@@ -116,13 +136,15 @@ bool MooredDriver::steady(const SimulationCase& c, double t, double& omega, doub
 }
 
 std::vector<double> MooredDriver::row(const Outputs& o) {
+  advance_to(pending_);  // done beside the step already, when the run goes through simulate()
   held_ = loads(o);  // the next step's, too (the same state and outputs)
   held_time_ = x_.time;
   const BodyPose p = body_pose(s_, x_);
+  LoadBreakdown& b = breakdown_;
+  b.rotor = held_.rotor;
   const Vector3d rpy = roll_pitch_yaw(p.attitude) / deg, v = p.attitude * p.velocity, w = p.angular_velocity / deg;
   std::vector<double> r{p.position.x(), p.position.y(), p.position.z(), rpy.x(), rpy.y(), rpy.z(), v.x(), v.y(), v.z(),
                         w.x(), w.y(), w.z()};
-  const LoadBreakdown b = load_breakdown(s_, x_, held_);
   for (std::size_t k = 0; k < b.fairlead_tension.size(); ++k) r.insert(r.end(), {b.fairlead_tension[k], b.anchor_tension[k]});
   if (s_.mc->body)
     for (const Vector6d* part : {&b.rotor, &b.members, &b.lines, &b.hydrostatic}) r.insert(r.end(), part->data(), part->data() + 6);

@@ -20,7 +20,10 @@ class MooredDriver final : public InputsDriver {
   // The body starts at `position`/`attitude` (its given start, or the equilibrium's pose).
   MooredDriver(const MooredSystem& s, const Eigen::Vector3d& position, const Eigen::Quaterniond& attitude);
   Inputs start(const SimulationCase& c) override;
+  // The rotor's inputs at t_next with the free body's predicted pose (predict_pose); the body and its lines
+  // advance to t_next beside the rotor's step (beside()), from the same state and the same held loads.
   Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) override;
+  std::function<void()> beside() override;
   // The moored equilibrium at the conditions of time t (the free body's steady state), from the body's start.
   bool steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) override;
   // The extra channels at the state's time, the rotor's outputs `o` being those of that time.
@@ -28,13 +31,18 @@ class MooredDriver final : public InputsDriver {
   const MooredState& state() const { return x_; }
 
  private:
-  HeldLoads loads(const Outputs& o) const;  // rotor from the outputs; members and the lines' water at the state
+  HeldLoads loads(const Outputs& o) const;  // the rotor's from the outputs, the rest from refresh()
+  void refresh();  // what the state alone sets (members' loads, the lines' water, the load breakdown), beside the step
   void check_state(double t) const;
+  void advance_to(double t);  // the body and lines over the step next() set up, then refresh()
   const MooredSystem& s_;
   MooredState x_;
   Rk4Workspace w_;
   HeldLoads held_;                 // the loads row() found, reused by the step that starts there
+  HeldLoads at_state_;             // refresh()'s: the rotor's part zero
+  LoadBreakdown breakdown_;        // refresh()'s, at the state's held loads
   double held_time_ = std::nan("");
+  double pending_ = std::nan("");  // the time next() predicted for, not yet advanced to
 };
 
 struct MooredHooks {

@@ -125,10 +125,11 @@ SimulationSummary simulate(const SimulationCase& c, const RunHooks& hooks, Input
   };
   Outputs out = outputs(p, in, s, ws);
   record(0, out);
+  const std::function<void()> beside = driver ? driver->beside() : std::function<void()>{};
   for (long n = 1; n <= steps; ++n) {
     const double t = step_time(n, dt);
     const Inputs next = driver ? driver->next(c, in, out, t) : inputs_at(c, t);
-    out = step(p, in, out, next, s, ws);
+    out = step(p, in, out, next, s, ws, beside);
     in = next;
     record(n, out);
     if (hooks.progress && (n % 500 == 0 || n == steps)) hooks.progress(n, steps);

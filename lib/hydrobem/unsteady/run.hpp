@@ -27,6 +27,9 @@ class InputsDriver {
   virtual Inputs start(const SimulationCase& c) = 0;  // at t = 0
   // At t_next, from the inputs and the outputs (rotor loads) at the step's start.
   virtual Inputs next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) = 0;
+  // Work to run while the rotor steps to the inputs next() returned, beside it in the step's team (a
+  // driver advancing its own model over the step, next() having predicted its inputs); none by default.
+  virtual std::function<void()> beside() { return {}; }
   // The steady state the conditions of time t lead to, for the summary's event targets: rotor speed,
   // power and thrust (false: use the steady solution at the case's nominal pose, steady_at).
   virtual bool steady(const SimulationCase& c, double t, double& omega, double& power, double& thrust, bool& converged) {

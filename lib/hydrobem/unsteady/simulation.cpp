@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 
 #include "hydrobem/bem/cavitation.hpp"
@@ -274,20 +275,23 @@ void check_induction(const SimulationCase& c, const State& s) {
 // `update = column()` and `update(i, m, v0, speed)` per node from the root out (false: a solve did not
 // converge), then the column's share of ā. Sets ā in the state and counts its unconverged solves; then
 // every thread of the same team runs `then(ā)` (which may share out more work: one team per step).
+// `beside` (if any) takes one thread first; the columns then go to whichever thread is free.
 template <class Column, class Then>
-void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then) {
+void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then,
+                const std::function<void()>& beside) {
   const StepFrame k = step_frame(in, omega);
   // With waves the inflow changes every step; their grid is brought to `in` by the same team first.
   const bool waves = p.waves.active();
   const bool reuse = !waves && flows_current(ws, in, omega);
   const bool wave_update = waves && !waves_ready(ws.waves, in.time);
   const long nj = static_cast<long>(p.azimuths);
+  const bool shared = static_cast<bool>(beside);
+  std::exception_ptr failed;
 #pragma omp parallel
   {
     if (wave_update) prepare_waves(*p.sim, p.waves, in, ws.waves);
     const WaveNow now = waves ? wave_now(ws.waves, in.time) : WaveNow{};
-#pragma omp for schedule(static)
-    for (long jl = 0; jl < nj; ++jl) {
+    const auto sweep_column = [&](long jl) {
       const std::size_t j = static_cast<std::size_t>(jl);
       const ElementFrame f = unit_frame(p, p.cos_psi[j], p.sin_psi[j]);
       auto update = column();
@@ -299,6 +303,21 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
       }
       ws.column_unconverged[j] = bad;
       ws.column_sum[j] = column_induction(p, s, ws, j);
+    };
+    if (shared) {
+#pragma omp single nowait
+      {
+        try {
+          beside();
+        } catch (...) {
+          failed = std::current_exception();
+        }
+      }
+#pragma omp for schedule(dynamic, 1)
+      for (long jl = 0; jl < nj; ++jl) sweep_column(jl);
+    } else {
+#pragma omp for schedule(static)
+      for (long jl = 0; jl < nj; ++jl) sweep_column(jl);
     }
     // Every thread sums ā itself (the same order, the same double), so only one records it and no
     // thread waits for it: one barrier fewer per step.
@@ -311,6 +330,12 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
     }
     then(abar);
   }
+  if (failed) std::rethrow_exception(failed);
+}
+
+template <class Column, class Then>
+void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Column&& column, Then&& then) {
+  sweep_mesh(p, in, omega, s, ws, column, then, {});
 }
 
 template <class Column>
@@ -321,7 +346,8 @@ void sweep_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
 // Every node's steady §3 solution at `in` (model.md §7 item 9). Nodes are solved from the root outward
 // along each column, each starting from its inner neighbour's induction.
 template <class Then>
-void solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Then&& then) {
+void solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, Workspace& ws, Then&& then,
+                const std::function<void()>& beside = {}) {
   const SimulationCase& c = *p.sim;
   sweep_mesh(p, in, omega, s, ws, [&] {
     return [&, guess = StartingGuesses(nullptr, p.radii)](std::size_t i, std::size_t m, LocalInflow v, double) mutable {
@@ -330,7 +356,7 @@ void solve_mesh(const Parameters& p, const Inputs& in, double omega, State& s, W
       s.wt_int[m] = s.wt_qs[m] = s.wt[m];
       return ok;
     };
-  }, then);
+  }, then, beside);
 }
 
 }  // namespace
@@ -355,7 +381,7 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws) {
 namespace {
 template <class Then>
 void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s,
-                  Workspace& ws, Then&& then);
+                  Workspace& ws, Then&& then, const std::function<void()>& beside = {});
 void blade_team(const Parameters& p, const Inputs& in, const State& s, Workspace& ws, double abar);
 Outputs collect(const Parameters& p, const Inputs& in, const State& s, const Workspace& ws);
 }  // namespace
@@ -364,9 +390,10 @@ void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, con
   advance_then(p, now, now_out, next, s, ws, [](double) {});
 }
 
-Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws) {
+Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws,
+             const std::function<void()>& beside) {
   // The blades' loads in the mesh update's own team: one parallel region per step.
-  advance_then(p, now, now_out, next, s, ws, [&](double abar) { blade_team(p, next, s, ws, abar); });
+  advance_then(p, now, now_out, next, s, ws, [&](double abar) { blade_team(p, next, s, ws, abar); }, beside);
   check_induction(*p.sim, s);
   return collect(p, next, s, ws);
 }
@@ -375,7 +402,7 @@ namespace {
 
 template <class Then>
 void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s,
-                  Workspace& ws, Then&& then) {
+                  Workspace& ws, Then&& then, const std::function<void()>& beside) {
   const SimulationCase& c = *p.sim;
   const double dt = next.time - s.time;
   double omega = next.omega;
@@ -394,7 +421,7 @@ void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out
   s.time = next.time;
   if (!c.dynamic_wake) {  // quasi-steady: each node's steady solution (model.md §7 item 9)
     s.tau1 = tau1_at(c, step_frame(next, omega), s.mean_axial_induction);
-    solve_mesh(p, next, omega, s, ws, then);
+    solve_mesh(p, next, omega, s, ws, then, beside);
     return;
   }
   // τ1 from ā of W_n (model.md §7 item 5) and the hub's relative speed at t_{n+1}.
@@ -411,7 +438,7 @@ void advance_then(const Parameters& p, const Inputs& now, const Outputs& now_out
     s.wt_qs[m] = qt;
     return true;
   };
-  sweep_mesh(p, next, omega, s, ws, [&] { return filter; }, then);
+  sweep_mesh(p, next, omega, s, ws, [&] { return filter; }, then, beside);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // from the state. Induced velocities W = (W_n along the blade normal, W_t along e_t) live on N_r × N_ψ
 // nodes that do not rotate; blade elements read them by linear interpolation in azimuth.
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "hydrobem/bem/element.hpp"
@@ -77,7 +78,10 @@ State initial_state(const Parameters& p, const Inputs& at0, Workspace& ws);
 void advance(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
 
 // advance() then outputs() at `next`, in one parallel team (the per-step synchronisation halved).
-Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws);
+// `beside`: work for one thread of that team while the others start on the mesh (an input driver advancing
+// its own model over the step; it must not touch the rotor's state). What it throws is rethrown after the step.
+Outputs step(const Parameters& p, const Inputs& now, const Outputs& now_out, const Inputs& next, State& s, Workspace& ws,
+             const std::function<void()>& beside = {});
 
 // The shaft torque at the state's wake and azimuth but rotor speed omega (the free rotor's slope).
 double shaft_torque(const Parameters& p, const Inputs& in, const State& s, double omega, Workspace& ws);
