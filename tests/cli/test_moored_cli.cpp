@@ -147,7 +147,8 @@ TEST_CASE("moored CLI: equilibrium streams a row per speed, the same bytes on on
   CHECK(none.err.find("fixed.json: /body:") != std::string::npos);
 }
 
-TEST_CASE("moored CLI: simulate writes the body's and the line's channels after the rotor's", "[cli][moored]") {
+TEST_CASE("moored CLI: simulate writes the body's and the line's channels after the rotor's, the same bytes on one thread and two",
+          "[cli][moored]") {
   const std::string dir = temp_dir("moored-simulate");
   json c = oct_case();
   c["time"]["duration_s"] = 1.0;
@@ -170,6 +171,19 @@ TEST_CASE("moored CLI: simulate writes the body's and the line's channels after 
   const json s = json::parse(slurp(fs::path(dir) / "summary.json"));
   CHECK(s["channels"].contains("body_z_m"));
   CHECK(s["channels"]["line_cable_fairlead_tension_N"]["mean"].get<double>() > 0.0);
+  // The body and a lumped line advance beside the rotor's step on the second thread: the same bytes.
+  c["mooring"]["lines"][0]["model"] = "lumped-mass";
+  c["mooring"]["lines"][0]["segments"] = 20;
+  c["time"]["duration_s"] = 0.5;
+  write_text(fs::path(dir) / "lumped.json", c.dump(2));
+  const CliResult one = run_cli("simulate lumped.json -o one.csv --threads 1", dir);
+  const CliResult two = run_cli("simulate lumped.json -o two.csv --threads 2", dir);
+  INFO(one.err << two.err);
+  REQUIRE(one.exit_code == 0);
+  REQUIRE(two.exit_code == 0);
+  const std::string a = slurp(fs::path(dir) / "one.csv");
+  CHECK(parse_csv(a).size() == 52);
+  CHECK(a == slurp(fs::path(dir) / "two.csv"));
 }
 
 TEST_CASE("moored CLI: slack water (a current of 0) runs, fixed or moored, with empty coefficients and a warning", "[cli][moored]") {
