@@ -91,6 +91,6 @@ int main(int argc, char** argv) {
   const auto b0 = clock::now();
   for (int k = 0; k < loops; ++k) moored_rates(body, 0.0, xb.y.data(), held, d.data());
   const double per = std::chrono::duration<double>(clock::now() - b0).count() / loops;
-  std::printf("  body: %.0f ns per rates evaluation (6x6 mass matrix, LDLT, weight and buoyancy, Coriolis)\n", 1e9 * per);
+  std::printf("  body: %.0f ns per rates evaluation (6x6 mass matrix, Cholesky, weight and buoyancy, Coriolis)\n", 1e9 * per);
   return 0;
 }

@@ -149,7 +149,8 @@ void body_rates(const MooredSystem& s, const double* y, const HeldLoads& held, c
   const auto& freedom = mc.body->free;
   for (int k = 0; k < 6; ++k)
     if (!freedom[k]) M.row(k).setZero(), M.col(k).setZero(), M(k, k) = 1.0, F[k] = 0.0;
-  const Vector6d nu_dot = M.ldlt().solve(F);
+  // M is symmetric positive definite (mass and added masses, identity rows for held DOFs): Cholesky.
+  const Vector6d nu_dot = M.llt().solve(F);
   const Vector3d r_dot = q * vb;
   const Quaterniond q_dot(0.5 * (q * Quaterniond(0.0, w.x(), w.y(), w.z())).coeffs());
   for (int i = 0; i < 3; ++i) dydt[i] = r_dot[i];
@@ -193,12 +194,13 @@ void moored_rates(const MooredSystem& s, double t, const double* y, const HeldLo
 }
 
 BodyPose predict_pose(const MooredSystem& s, const MooredState& x, const HeldLoads& held, double dt) {
-  std::vector<Pull> pulls(s.line_kind.size());
+  thread_local std::vector<Pull> pulls;
+  thread_local MooredState body;
+  thread_local Rk4Workspace w(body_size);
+  pulls.resize(s.line_kind.size());
   if (s.mc->mooring) line_pulls(s, x.time, x.y.data(), held, pulls.data(), nullptr);
-  MooredState body;
   body.time = x.time + dt;
   body.y.assign(x.y.begin(), x.y.begin() + body_size);
-  Rk4Workspace w(body_size);
   rk4_step(x.time, dt, body.y, w, [&](double, const double* y, double* d) { body_rates(s, y, held, pulls.data(), d); });
   return body_pose(s, body);
 }

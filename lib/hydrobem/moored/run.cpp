@@ -36,33 +36,35 @@ Inputs MooredDriver::start(const SimulationCase& c) {
   return in;
 }
 
-HeldLoads MooredDriver::loads(const Outputs& o) const {
+void MooredDriver::hold(const Outputs& o) {
   const SimulationCase& c = s_.mc->sim;
-  HeldLoads h = at_state_;
+  HeldLoads& h = held_;
+  h.members = at_state_.members;
+  h.line_water = at_state_.line_water;  // copied into the storage it has
   h.omega = o[Channel::rpm];
   // The shaft passes the hydrodynamic torque when the speed is held, the generator's when the rotor is free.
   const double shaft = c.rotor_dof ? c.rotor_dof->generator.torque_at(h.omega) : o[Channel::torque];
   h.rotor << o[Channel::thrust], o[Channel::fy], o[Channel::fz], shaft, o[Channel::tilt_moment], o[Channel::yaw_moment];
-  return h;
+  held_time_ = x_.time;
 }
 
 void MooredDriver::refresh() {
   const MooredCase& mc = *s_.mc;
-  HeldLoads h;
+  HeldLoads& h = at_state_;
+  h.members.setZero();
   const BodyPose pose = body_pose(s_, x_);
   const double t = x_.time;
   if (mc.body) {
     Vector6d nu;
     nu << pose.velocity, pose.angular_velocity;
     const Eigen::Matrix3d Rt = pose.attitude.toRotationMatrix().transpose();
-    std::vector<StripWater> strips;
     for (const Member& m : mc.body->members) {
-      strips.clear();
+      strips_.clear();
       for (const Vector3d& cb : strip_centres(m)) {
         const WaterAt w = water_at(s_.water, pose.position + pose.attitude * cb, t);
-        strips.push_back({Rt * w.u, Rt * w.a});
+        strips_.push_back({Rt * w.u, Rt * w.a});
       }
-      h.members += member_loads(m, nu, strips.data(), s_.fluid.density);
+      h.members += member_loads(m, nu, strips_.data(), s_.fluid.density);
     }
   }
   if (mc.mooring) {
@@ -85,7 +87,6 @@ void MooredDriver::refresh() {
     }
   }
   breakdown_ = load_breakdown(s_, x_, h);
-  at_state_ = std::move(h);
 }
 
 // The body stays submerged and the state finite (model.md §10): otherwise the run stops with the key to change.
@@ -103,7 +104,7 @@ void MooredDriver::check_state(double t) const {
 }
 
 Inputs MooredDriver::next(const SimulationCase& c, const Inputs& now, const Outputs& now_out, double t_next) {
-  if (!(held_time_ == now.time)) held_ = loads(now_out), held_time_ = now.time;
+  if (!(held_time_ == now.time)) hold(now_out);
   pending_ = t_next;
   Inputs in = inputs_at(c, t_next);
   if (!s_.body_free) return in;  // the rotor's motion is prescribed: nothing to predict
@@ -137,8 +138,7 @@ bool MooredDriver::steady(const SimulationCase& c, double t, double& omega, doub
 
 std::vector<double> MooredDriver::row(const Outputs& o) {
   advance_to(pending_);  // done beside the step already, when the run goes through simulate()
-  held_ = loads(o);  // the next step's, too (the same state and outputs)
-  held_time_ = x_.time;
+  hold(o);  // the next step's, too (the same state and outputs)
   const BodyPose p = body_pose(s_, x_);
   LoadBreakdown& b = breakdown_;
   b.rotor = held_.rotor;

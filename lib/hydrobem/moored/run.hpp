@@ -31,7 +31,7 @@ class MooredDriver final : public InputsDriver {
   const MooredState& state() const { return x_; }
 
  private:
-  HeldLoads loads(const Outputs& o) const;  // the rotor's from the outputs, the rest from refresh()
+  void hold(const Outputs& o);  // held_: the rotor's from the outputs, the rest from refresh()
   void refresh();  // what the state alone sets (members' loads, the lines' water, the load breakdown), beside the step
   void check_state(double t) const;
   void advance_to(double t);  // the body and lines over the step next() set up, then refresh()
@@ -41,6 +41,7 @@ class MooredDriver final : public InputsDriver {
   HeldLoads held_;                 // the loads row() found, reused by the step that starts there
   HeldLoads at_state_;             // refresh()'s: the rotor's part zero
   LoadBreakdown breakdown_;        // refresh()'s, at the state's held loads
+  std::vector<StripWater> strips_;  // refresh()'s scratch
   double held_time_ = std::nan("");
   double pending_ = std::nan("");  // the time next() predicted for, not yet advanced to
 };
