@@ -3,8 +3,8 @@
 #   tests/tsan/run.sh [BUILD_DIR]        (default build-tsan; needs clang and libomp-14-dev)
 # clang's libomp with its Archer tool (OMP_TOOL_LIBRARIES) tells TSan about OpenMP's barriers and tasks, so
 # only real races are reported. First a planted race must be reported, then the parallel paths must be clean:
-# curve (axial and yawed chunks), simulate (the mesh sweep and the blades each step) and
-# optimize (finite differences, with the transient check), each on 2 threads.
+# curve (axial and yawed chunks), simulate (the mesh sweep and the blades each step; the moored OCT's body and
+# lumped line advancing beside it) and optimize (finite differences, with the transient check), each on 2 threads.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build-tsan}
@@ -32,5 +32,9 @@ run() { echo "tsan: $*" >&2; "$@" >/dev/null; }
 # 44 889 points, axial and yawed: many chunks, one thread writing while the other solves.
 run "$cli" curve blades/rm1.json --tsr 0.5:12:0.01 --pitch -4:8:1 --yaw 0:30:15 --threads 2 -o "$out/curve.csv"
 run "$cli" simulate "$out/case.json" --threads 2 -o "$out/series.csv"
+sed -e "s|\"\.\./\.\./\.\./blades/|\"$PWD/blades/|" -e 's|"model": "catenary"|"model": "lumped-mass", "segments": 20|' \
+  -e 's|"duration_s": 60.0|"duration_s": 1.0|' tests/moored/cases/oct_catenary.json >"$out/moored.json"
+grep -q lumped-mass "$out/moored.json"
+run "$cli" simulate "$out/moored.json" --threads 2 -o "$out/moored.csv"
 run "$cli" optimize studies/rm1-optimize/study.json --threads 2 -o "$out/best.json"
-echo "tsan: no data race in curve, simulate or optimize on 2 threads" >&2
+echo "tsan: no data race in curve, simulate (fixed and moored) or optimize on 2 threads" >&2
