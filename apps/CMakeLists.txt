@@ -1,7 +1,7 @@
 add_executable(hydrobem hydrobem/main.cpp hydrobem/cli_common.cpp hydrobem/cmd_curve.cpp hydrobem/cmd_loads.cpp
                hydrobem/cmd_import.cpp hydrobem/cmd_power_curve.cpp hydrobem/cmd_polar.cpp
                hydrobem/cmd_polar_xfoil.cpp hydrobem/cmd_polar_tools.cpp hydrobem/table_output.cpp
-               hydrobem/cmd_simulate.cpp hydrobem/cmd_waves.cpp hydrobem/cmd_design.cpp hydrobem/cmd_export.cpp
+               hydrobem/cmd_simulate.cpp hydrobem/cmd_waves.cpp hydrobem/cmd_tide.cpp hydrobem/cmd_design.cpp hydrobem/cmd_export.cpp
                hydrobem/cmd_optimize.cpp hydrobem/cmd_equilibrium.cpp)
 target_link_libraries(hydrobem PRIVATE hydrobem::io CLI11::CLI11 OpenMP::OpenMP_CXX)
 

@@ -14,7 +14,8 @@ hydrobem_layer(polar SOURCES hydrobem/polar/polar.cpp hydrobem/polar/viterna.cpp
                hydrobem/polar/rotational.cpp hydrobem/polar/polar_info.cpp
                DEPS hydrobem::core)
 hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/rotor.cpp DEPS hydrobem::polar)
-hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp hydrobem/inflow/waves.cpp DEPS hydrobem::geometry)
+hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp hydrobem/inflow/tide.cpp hydrobem/inflow/waves.cpp
+               DEPS hydrobem::geometry)
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
                hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
@@ -32,7 +33,7 @@ hydrobem_layer(optimize SOURCES hydrobem/optimize/design.cpp hydrobem/optimize/a
 hydrobem_layer(io SOURCES hydrobem/io/text.cpp hydrobem/io/file_access.cpp hydrobem/io/json_object.cpp hydrobem/io/polar_file.cpp
                hydrobem/io/polar_json.cpp hydrobem/io/polar_csv.cpp hydrobem/io/aerodyn_airfoil.cpp
                hydrobem/io/aerodyn_blade.cpp hydrobem/io/blade_file.cpp hydrobem/io/output.cpp
-               hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp
+               hydrobem/io/profile_file.cpp hydrobem/io/resource_file.cpp hydrobem/io/constituent_file.cpp
                hydrobem/io/xfoil.cpp hydrobem/io/subprocess.cpp hydrobem/io/polar_write.cpp
                hydrobem/io/profile_spec.cpp hydrobem/io/motion_table.cpp hydrobem/io/simulation_case.cpp
                hydrobem/io/value_list.cpp hydrobem/io/control_settings.cpp hydrobem/io/coefficient_table.cpp

@@ -41,6 +41,7 @@ hydrobem_test(unit_tests
   unit/test_simulation_case.cpp
   unit/test_study_file.cpp
   unit/test_waves.cpp
+  unit/test_tide.cpp
   unit/test_file_access.cpp
   unit/test_error.cpp
   unit/test_json_object.cpp
@@ -56,5 +57,5 @@ target_link_libraries(optimize_tests PRIVATE OpenMP::OpenMP_CXX)
 hydrobem_test(regression_tests regression/test_shipped_elements.cpp regression/test_nrel5mw_ccblade.cpp regression/test_studies.cpp
   regression/test_transients.cpp regression/test_thesis_reproduction.cpp)
 hydrobem_test(cli_tests cli/test_elements.cpp cli/test_cli.cpp cli/test_output_format.cpp cli/test_cli_errors.cpp cli/test_power_curve.cpp cli/test_polar_tools.cpp cli/test_polar_xfoil.cpp
-  cli/test_simulate_cli.cpp cli/test_moored_cli.cpp cli/test_model_block.cpp cli/test_model_limits.cpp cli/test_design_export.cpp cli/test_optimize_cli.cpp cli/test_waves_cli.cpp cli/cli_run.cpp)
+  cli/test_simulate_cli.cpp cli/test_moored_cli.cpp cli/test_model_block.cpp cli/test_model_limits.cpp cli/test_design_export.cpp cli/test_optimize_cli.cpp cli/test_waves_cli.cpp cli/test_tide_cli.cpp cli/cli_run.cpp)
 add_dependencies(cli_tests hydrobem)

@@ -7,6 +7,7 @@
 
 namespace hydrobem::cli {
 Command add_waves(CLI::App& root);  // cmd_waves.cpp
+Command add_tide(CLI::App& root);   // cmd_tide.cpp
 }  // namespace hydrobem::cli
 
 int main(int argc, char** argv) {
@@ -15,7 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "hydrobem 0.1.0");
   const cli::Command commands[] = {cli::add_curve(app), cli::add_loads(app), cli::add_power_curve(app), cli::add_import(app),
-                                    cli::add_polar(app), cli::add_simulate(app), cli::add_equilibrium(app), cli::add_waves(app), cli::add_design(app), cli::add_export(app),
+                                    cli::add_polar(app), cli::add_simulate(app), cli::add_equilibrium(app), cli::add_waves(app), cli::add_tide(app), cli::add_design(app), cli::add_export(app),
                                     cli::add_optimize(app)};
   try {
     app.parse(argc, argv);

@@ -19,7 +19,7 @@ hydrobem_fuzz_target(polar_aerodyn13 fuzz_polar.cpp HYDROBEM_FUZZ_POLAR_NAME="po
 hydrobem_fuzz_target(aerodyn_blade fuzz_aerodyn_blade.cpp)
 hydrobem_fuzz_target(case fuzz_case.cpp)
 hydrobem_fuzz_target(study fuzz_study.cpp)
-foreach(table motion profile resource spectrum fit)
+foreach(table motion profile resource spectrum fit constituent)
   hydrobem_fuzz_target(${table}_table fuzz_tables.cpp HYDROBEM_FUZZ_TABLE="${table}")
 endforeach()
 hydrobem_fuzz_target(airfoil_coordinates fuzz_airfoil_coordinates.cpp)

@@ -1,7 +1,8 @@
 // The CSV tables a case, a study or a command line names: motion, current profile, resource histogram,
-// wave spectrum, fit target. Built once per table: HYDROBEM_FUZZ_TABLE selects it.
+// wave spectrum, fit target, tidal constituents. Built once per table: HYDROBEM_FUZZ_TABLE selects it.
 #include "harness.hpp"
 #include "hydrobem/io/coefficient_table.hpp"
+#include "hydrobem/io/constituent_file.hpp"
 #include "hydrobem/io/motion_table.hpp"
 #include "hydrobem/io/profile_file.hpp"
 #include "hydrobem/io/resource_file.hpp"
@@ -31,6 +32,12 @@ void read_table(const std::string& path) {
   } else if (table == "fit") {
     const FitTarget f = io::read_coefficient_table(path);
     for (const auto* v : {&f.tsr, &f.cp, &f.ct, &f.cq}) fuzz::require_finite(*v, "coefficient");
+  } else if (table == "constituent") {
+    const TidalCurrent t = io::read_constituents(path);
+    fuzz::require_finite(t.residual.real(), "residual");
+    fuzz::require_finite(t.residual.imag(), "residual");
+    for (const Constituent& c : t.constituents)
+      for (double v : {c.speed, c.major, c.minor, c.inclination, c.phase}) fuzz::require_finite(v, "constituent");
   } else {
     fuzz::finding("unknown table " + table);
   }

@@ -183,6 +183,10 @@ def seeds():
                            "hours.csv": "speed_mps,hours\n0.5,1000\n1,2500\n1.5,3000\n2,1500\n2.5,500\n",
                            "bad.csv": "speed_mps,probability\n1,0.5\n2,1.5\n"}
     s["spectrum_table"] = {"spectrum.csv": "omega_rad_s,density_m2s\n" + "".join("%.3f,%.5f\n" % (0.3 + 0.1 * i, math.exp(-(0.3 + 0.1 * i - 0.9) ** 2 * 10)) for i in range(30))}
+    tide_header = "name,speed_deg_per_h,major_mps,minor_mps,inclination_deg,phase_deg\n"
+    s["constituent_table"] = {"site.csv": tide_header + "M2,,2.0,0.1,30,45\nS2,30.0,0.7,0.05,32,80\nN2,,0.4,-0.02,28,10\n"
+                              "K1,,0.1,0.01,40,200\nMSf,,0.02,0,30,0\nresidual,,0.1,,30,\n",
+                              "bad.csv": tide_header + "M2,,1,0,0,0\nm2,,1,2,0,0\nX9,,0.2,0,0,0\nresidual,,0.1,,30,15\n"}
     s["fit_table"] = {"table5_fit.csv": text("studies/thesis-reproduction/data/table5_fit.csv"),
                       "bad.csv": "tsr,cp,ct\n4,0.3,0.6\n\n6,x,0.8\n5,0.4,0.9\n7,0.4\n9,0.4,0.9\n"}
     # An XFoil coordinates file (NACA 0012, 2 × 17 points) and a bad one.

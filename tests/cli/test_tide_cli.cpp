@@ -1,0 +1,109 @@
+// hydrobem tide (issue 20 §1): the series a constituents file makes, its flood and ebb on stderr, and every
+// class of bad constituents file exiting 2 with the file, the line and the rule, writing nothing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "../support/input_files.hpp"
+#include "hydrobem/core/constants.hpp"
+#include "cli_run.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hydrobem::test;
+
+const std::string header = "name,speed_deg_per_h,major_mps,minor_mps,inclination_deg,phase_deg\n";
+
+}  // namespace
+
+TEST_CASE("tide CLI: the series at every step, flood and ebb about the principal axis, springs and neaps on stderr", "[cli][tide]") {
+  const std::string dir = temp_dir("tide-series");
+  // M2 and S2 along 30° with a residual along it: springs a_M2 + a_S2 ± the residual, neaps a_M2 − a_S2 ± it.
+  write_text(fs::path(dir) / "site.csv", header + "M2,,2.0,0.1,30,45\nS2,30.0,0.7,0.05,30,80\nresidual,,0.1,,30,\n");
+  const CliResult r = run_cli("tide site.csv --duration 2592000 --step 300 -o series.csv", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto rows = parse_csv(slurp(fs::path(dir) / "series.csv"));
+  REQUIRE(rows.size() == 1 + 2592000 / 300 + 1);
+  const std::vector<std::string> head{"time_s", "u_mps", "v_mps", "speed_mps", "direction_deg", "phase"};
+  CHECK(rows[0] == head);
+  int flood = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    REQUIRE(rows[i].size() == 6);
+    const double t = std::stod(rows[i][0]), u = std::stod(rows[i][1]), v = std::stod(rows[i][2]), speed = std::stod(rows[i][3]);
+    CHECK(t == 300.0 * static_cast<double>(i - 1));
+    CHECK(speed == Approx(std::hypot(u, v)).epsilon(1e-15));
+    const double along = u * std::cos(30.0 * hydrobem::deg) + v * std::sin(30.0 * hydrobem::deg);
+    CHECK(rows[i][5] == (along >= 0.0 ? "flood" : "ebb"));
+    flood += rows[i][5] == "flood";
+    const double direction = std::stod(rows[i][4]);
+    CHECK(direction >= 0.0);
+    CHECK(direction < 360.0);
+    CHECK(std::fabs(std::remainder(direction - std::atan2(v, u) / hydrobem::deg, 360.0)) < 1e-9);
+  }
+  CHECK(flood > 0);
+  // stderr: the axis, each direction's share, peak and half-cycle peaks (two decimals).
+  CHECK(r.err.find("principal axis 30.00 deg") != std::string::npos);
+  CHECK(r.err.find("flood ") != std::string::npos);
+  CHECK(r.err.find("peak 2.80 m/s, half-cycle peaks 1.40 (neaps) to 2.80 m/s (springs)") != std::string::npos);
+  CHECK(r.err.find("ebb ") != std::string::npos);
+  CHECK(r.err.find("peak 2.60 m/s, half-cycle peaks 1.20 (neaps) to 2.60 m/s (springs)") != std::string::npos);
+  // --axis turns the flood's definition: across the flow, the phases split by the minor axes.
+  const CliResult across = run_cli("tide site.csv --duration 86400 --axis 120", dir);
+  REQUIRE(across.exit_code == 0);
+  CHECK(across.err.find("principal axis 120.00 deg (counter-clockwise from east; --axis)") != std::string::npos);
+  // A year at 10-minute steps by default.
+  const CliResult year = run_cli("tide site.csv -o year.csv", dir);
+  REQUIRE(year.exit_code == 0);
+  CHECK(parse_csv(slurp(fs::path(dir) / "year.csv")).size() == 1 + 8766 * 6 + 1);
+}
+
+TEST_CASE("tide CLI: every class of bad constituents file exits 2 naming the file, the line and the rule, writing nothing",
+          "[cli][tide]") {
+  const std::string dir = temp_dir("tide-bad");
+  const struct {
+    const char* what;
+    std::string text;
+    const char* where;
+    const char* rule;
+  } cases[] = {
+      {"empty", "", "line 1", "empty file"},
+      {"a wrong header", "name,speed,major,minor,inclination,phase\nM2,,1,0,0,0\n", "line 1", "the header must be"},
+      {"an unknown name without a speed", header + "M2,,1,0,0,0\nX9,,0.2,0,0,0\n", "line 3", "'X9' is not a constituent hydrobem knows"},
+      {"a name twice", header + "M2,,1,0,0,0\nS2,,0.3,0,0,0\nm2,,0.1,0,0,0\n", "line 4", "named twice (first on line 2)"},
+      {"a negative major axis", header + "M2,,-1,0,0,0\n", "line 2", "major_mps must be >= 0"},
+      {"a minor axis beyond the major", header + "M2,,1,1.5,0,0\n", "line 2", "|minor_mps| must not exceed major_mps"},
+      {"not a number", header + "M2,,1,0,north,0\n", "line 2", "inclination_deg must be a finite number (got 'north')"},
+      {"too few fields", header + "M2,,1,0,0\n", "line 2", "expected 6 fields"},
+      {"a speed out of range", header + "M2,400,1,0,0,0\n", "line 2", "speed_deg_per_h must lie within (0, 360]"},
+      {"a zero speed", header + "M2,0,1,0,0,0\n", "line 2", "speed_deg_per_h must lie within (0, 360]"},
+      {"a phase out of range", header + "M2,,1,0,0,720\n", "line 2", "phase_deg must lie within [-360, 360]"},
+      {"a missing major axis", header + "M2,,,0,0,0\n", "line 2", "major_mps is required"},
+      {"a residual with a phase", header + "M2,,1,0,0,0\nresidual,,0.1,,30,15\n", "line 3", "the residual (mean) current has no phase_deg"},
+      {"no rows", header + "\n", "line 2", "no rows"},
+      {"a NaN", header + "M2,,nan,0,0,0\n", "line 2", "major_mps must be a finite number"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.what);
+    write_text(fs::path(dir) / "bad.csv", c.text);
+    const CliResult r = run_cli("tide bad.csv -o out.csv", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("bad.csv: " + std::string(c.where) + ": ") != std::string::npos);
+    CHECK(r.err.find(c.rule) != std::string::npos);
+    CHECK_FALSE(fs::exists(fs::path(dir) / "out.csv"));
+  }
+  // Bad options: the command line named.
+  write_text(fs::path(dir) / "good.csv", header + "M2,,1,0,0,0\n");
+  for (const char* option : {"--step 0", "--step 0.1", "--duration -5", "--axis 400"}) {
+    INFO(option);
+    const CliResult r = run_cli(std::string("tide good.csv -o out.csv ") + option, dir);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("command line: --") != std::string::npos);
+    CHECK_FALSE(fs::exists(fs::path(dir) / "out.csv"));
+  }
+}
