@@ -10,6 +10,8 @@
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
 #include "hydrobem/inflow/resource.hpp"
+#include "hydrobem/inflow/tide.hpp"
+#include "hydrobem/io/constituent_file.hpp"
 #include "hydrobem/io/control_settings.hpp"
 #include "hydrobem/io/output.hpp"
 #include "hydrobem/io/resource_file.hpp"
@@ -24,7 +26,7 @@ struct PowerCurveArgs {
   std::string blade, output = "-", speeds, control = "variable-speed-pitch", tsr_design = "auto";
   double rated_power = 0.0, efficiency = 1.0, cut_in = 0.0, cut_out = 1e3;
   std::optional<std::string> rpm_range, pitch_range, resource, summary;
-  std::optional<double> rpm;
+  std::optional<double> rpm, ebb_speed_factor;
   ModelFlags model;
   InflowFlags inflow;
   RotorFlags rotor_flags;
@@ -74,7 +76,17 @@ int run(const PowerCurveArgs& a) {
   problems.throw_if_any("command line");
   const double rpm = 2.0 * pi / 60.0;
   std::optional<Resource> resource;
-  if (a.resource) resource = io::parse_resource_spec(*a.resource, "--resource");
+  std::optional<io::TideSpec> tide_spec;
+  if (a.resource) tide_spec = io::parse_tide_spec(*a.resource, "--resource");
+  if (a.resource && !tide_spec) resource = io::parse_resource_spec(*a.resource, "--resource");
+  if (a.ebb_speed_factor && !tide_spec) bad("--ebb-speed-factor", "applies to --resource tide:FILE only");
+  if (a.ebb_speed_factor) require_range(*a.ebb_speed_factor, "--ebb-speed-factor", 1e-3, 10.0);
+  // A tide: a year's record at its step, flood and ebb about the principal axis (model.md §11).
+  std::optional<TideRecord> tide;
+  if (tide_spec) {
+    const TidalCurrent c = io::read_constituents(tide_spec->file);
+    tide = tide_record(c, hours_per_year * 3600.0, tide_spec->step, principal_axis(c));
+  }
   const LoadedRotor lr = a.rotor_flags.load(a.blade, a.model, a.inflow, *std::max_element(speeds.begin(), speeds.end()));
   const BemOptions& options = lr.options;
   const Environment env = a.inflow.environment(lr.file);
@@ -97,6 +109,31 @@ int run(const PowerCurveArgs& a) {
   }
   std::optional<EnergySummary> energy;
   if (resource) energy = annual_energy(pc.samples(), *resource, s.rated_power);
+  // Each direction's record as a histogram of equal shares (so the energy is the record's own time average),
+  // its share of the year applied after.
+  EnergySummary flood, ebb;
+  double flood_share = 0.0, ebb_share = 0.0;
+  if (tide) {
+    const auto energy_of = [&](const std::vector<double>& speeds, double factor) {
+      if (speeds.empty()) return EnergySummary{};
+      Resource h;
+      h.kind = Resource::Kind::histogram;
+      for (double u : speeds) h.speed.push_back(factor * u);
+      h.probability.assign(speeds.size(), 1.0 / static_cast<double>(speeds.size()));
+      return annual_energy(pc.samples(), h, s.rated_power);
+    };
+    flood = energy_of(tide->flood, 1.0);
+    ebb = energy_of(tide->ebb, a.ebb_speed_factor.value_or(1.0));
+    const double n = static_cast<double>(tide->samples());
+    flood_share = static_cast<double>(tide->flood.size()) / n, ebb_share = static_cast<double>(tide->ebb.size()) / n;
+    EnergySummary e;
+    e.annual_energy_Wh = flood_share * flood.annual_energy_Wh + ebb_share * ebb.annual_energy_Wh;
+    e.mean_power_W = flood_share * flood.mean_power_W + ebb_share * ebb.mean_power_W;
+    e.capacity_factor = s.rated_power > 0.0 ? e.mean_power_W / s.rated_power : 0.0;
+    e.hours_at_rated = flood_share * flood.hours_at_rated + ebb_share * ebb.hours_at_rated;
+    e.probability_outside = flood_share * flood.probability_outside + ebb_share * ebb.probability_outside;
+    energy = e;
+  }
   std::optional<io::OutputFile> summary;
   std::string summary_text;
   if (energy) {
@@ -109,6 +146,14 @@ int run(const PowerCurveArgs& a) {
                                 {"resource", *a.resource},
                                 {"probability_outside_speeds", energy->probability_outside}};
     if (s.law == ControlLaw::variable_speed_pitch) j["rated_rpm"] = pc.omega_rated / rpm;
+    if (tide) {
+      j["flood_energy_MWh"] = flood_share * flood.annual_energy_Wh / 1e6;
+      j["ebb_energy_MWh"] = ebb_share * ebb.annual_energy_Wh / 1e6;
+      j["flood_share"] = flood_share;
+      j["ebb_share"] = ebb_share;
+      j["ebb_speed_factor"] = a.ebb_speed_factor.value_or(1.0);
+      j["record_samples"] = tide->samples();
+    }
     summary_text = j.dump(2) + "\n";
     if (a.summary) summary.emplace(*a.summary, "--summary");
   }
@@ -117,10 +162,15 @@ int run(const PowerCurveArgs& a) {
   if (summary) summary->write(summary_text);
   out.commit();
   if (summary) summary->commit();
-  if (energy && !a.summary)
+  if (energy && !a.summary) {
+    char split[160] = "";
+    if (tide)
+      std::snprintf(split, sizeof split, " (flood %.6g MWh in %.2f %% of the time, ebb %.6g MWh)", flood_share * flood.annual_energy_Wh / 1e6,
+                    100.0 * flood_share, ebb_share * ebb.annual_energy_Wh / 1e6);
     std::fprintf(stderr,
-                 "hydrobem power-curve: annual energy %.6g MWh, mean power %.6g W, capacity factor %.4f, %.1f h/yr at rated\n",
-                 energy->annual_energy_Wh / 1e6, energy->mean_power_W, energy->capacity_factor, energy->hours_at_rated);
+                 "hydrobem power-curve: annual energy %.6g MWh%s, mean power %.6g W, capacity factor %.4f, %.1f h/yr at rated\n",
+                 energy->annual_energy_Wh / 1e6, split, energy->mean_power_W, energy->capacity_factor, energy->hours_at_rated);
+  }
   if (energy && energy->probability_outside > 1e-3)
     std::fprintf(stderr, "hydrobem power-curve: %.2f %% of the resource lies outside --speeds and counts as zero power\n",
                  100.0 * energy->probability_outside);
@@ -149,14 +199,20 @@ Command add_power_curve(CLI::App& root) {
   app->add_option("--efficiency", args->efficiency, "Electrical efficiency (power_W = efficiency x shaft power)")->default_str("1");
   app->add_option("--cut-in", args->cut_in, "Cut-in speed (m/s)")->default_str("0");
   app->add_option("--cut-out", args->cut_out, "Cut-out speed (m/s)")->default_str("1000");
-  app->add_option("--resource", args->resource, "weibull:K,C | rayleigh:MEAN | FILE.csv (speed_mps,probability or speed_mps,hours)");
+  app->add_option("--resource", args->resource,
+                  "weibull:K,C | rayleigh:MEAN | FILE.csv (speed_mps,probability or speed_mps,hours) | tide:CONSTITUENTS.csv[,step=S]");
+  app->add_option("--ebb-speed-factor", args->ebb_speed_factor,
+                  "With a tide: the ebb's hub speed over the record's (a site whose ebb profile differs; default 1)");
   app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
   args->rotor_flags.add_to(*app);
   app->add_option("-o,--output", args->output, "Output file (default: standard output)");
   args->output_flags.add_to(*app);
-  app->footer("region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).");
+  app->footer(
+      "region: 1 below cut-in, 2 below rated, 3 rated power held, 4 above cut-out (parked).\n"
+      "tide:FILE: a year (8766 h) of the constituents' current at step S (600 s), flood and ebb about the principal axis;\n"
+      "the energy is the record's time average of the curve's power, per direction (the rotor yaws to the ebb).");
   return {app, [args] { return run(*args); }};
 }
 

@@ -56,7 +56,6 @@ int run(const TideArgs& a) {
   const auto steps = static_cast<long>(std::floor(ratio + 1e-9));  // rows at 0, step, …, steps·step <= duration
   const TidalCurrent tide = io::read_constituents(a.constituents);
   const double axis = a.axis_deg ? *a.axis_deg * deg : principal_axis(tide);
-  const std::complex<double> along = std::polar(1.0, -axis);  // (u + i v)·e^{−iθ}: its real part is along the axis
 
   io::OutputFile out(a.output, "-o");
   std::string buffer = "time_s,u_mps,v_mps,speed_mps,direction_deg,phase\n";
@@ -67,7 +66,7 @@ int run(const TideArgs& a) {
     const double t = static_cast<double>(i) * a.step;
     const std::complex<double> w = tidal_velocity(tide, t);
     const double speed = std::abs(w);
-    const int phase = (w * along).real() >= 0.0 ? 0 : 1;
+    const int phase = is_flood(w, axis) ? 0 : 1;
     Direction& d = phase == 0 ? flood : ebb;
     if (phase != last) {  // a run ends: the other direction's half-cycle
       if (last >= 0) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -106,4 +108,50 @@ TEST_CASE("tide CLI: every class of bad constituents file exits 2 naming the fil
     CHECK(r.err.find("command line: --") != std::string::npos);
     CHECK_FALSE(fs::exists(fs::path(dir) / "out.csv"));
   }
+}
+
+// power-curve --resource tide: (issue 20 §1): the year's record as each direction's time average, against the
+// histogram route a user would take by hand — the `tide` series binned at 0.1 m/s (the method of bins) into
+// a speed_mps,hours file — to 0.1 %; flood + ebb is the total; the ebb's speed factor moves the ebb alone.
+TEST_CASE("tide CLI: power-curve over a tide's year equals the histogram route of its series, per direction",
+          "[cli][tide][power_curve][energy]") {
+  const std::string dir = temp_dir("tide-energy");
+  write_text(fs::path(dir) / "site.csv", header + "M2,,2.2,0.1,30,45\nS2,,0.8,0.05,30,80\nN2,,0.4,0.02,30,10\nresidual,,0.1,,30,\n");
+  const std::string curve = "power-curve " + q(source_path("blades/rm1.json")) + " --speeds 0:4:0.05 --rated-power 500000 -o pc.csv";
+  const CliResult tide = run_cli(curve + " --resource tide:site.csv --summary tide.json", dir);
+  INFO(tide.err);
+  REQUIRE(tide.exit_code == 0);
+  const nlohmann::json t = nlohmann::json::parse(slurp(fs::path(dir) / "tide.json"));
+  const double total = t["annual_energy_MWh"].get<double>();
+  CHECK(t["flood_energy_MWh"].get<double>() + t["ebb_energy_MWh"].get<double>() == Approx(total).epsilon(1e-12));
+  CHECK(t["flood_share"].get<double>() + t["ebb_share"].get<double>() == Approx(1.0).epsilon(1e-12));
+  CHECK(t["record_samples"].get<long>() == 8766 * 6 + 1);
+  // The histogram route: hours per 0.1 m/s bin of the same record, at the bins' centres.
+  REQUIRE(run_cli("tide site.csv -o series.csv", dir).exit_code == 0);
+  const auto rows = parse_csv(slurp(fs::path(dir) / "series.csv"));
+  std::map<long, double> hours;
+  for (std::size_t i = 1; i < rows.size(); ++i) hours[std::lround(std::stod(rows[i][3]) / 0.1)] += 1.0 / 6.0;
+  std::string histogram = "speed_mps,hours\n";
+  for (const auto& [bin, h] : hours) histogram += std::to_string(0.1 * static_cast<double>(bin)) + "," + std::to_string(h) + "\n";
+  write_text(fs::path(dir) / "binned.csv", histogram);
+  const CliResult binned = run_cli(curve + " --resource binned.csv --summary binned.json", dir);
+  REQUIRE(binned.exit_code == 0);
+  const double by_bins = nlohmann::json::parse(slurp(fs::path(dir) / "binned.json"))["annual_energy_MWh"].get<double>();
+  INFO("tide " << total << " MWh, bins " << by_bins << " MWh");
+  CHECK(total == Approx(by_bins).epsilon(1e-3));
+  CHECK(total > 100.0);
+  // A slower ebb: the flood's energy unchanged, the ebb's smaller.
+  const CliResult slow = run_cli(curve + " --resource tide:site.csv --ebb-speed-factor 0.8 --summary slow.json", dir);
+  REQUIRE(slow.exit_code == 0);
+  const nlohmann::json s = nlohmann::json::parse(slurp(fs::path(dir) / "slow.json"));
+  CHECK(s["flood_energy_MWh"].get<double>() == Approx(t["flood_energy_MWh"].get<double>()).epsilon(1e-12));
+  CHECK(s["ebb_energy_MWh"].get<double>() < 0.8 * t["ebb_energy_MWh"].get<double>());
+  // The factor belongs to a tide; a bad step is the command line's.
+  const CliResult stray = run_cli(curve + " --resource rayleigh:1.5 --ebb-speed-factor 0.8", dir);
+  CHECK(stray.exit_code == 2);
+  CHECK(stray.err.find("--ebb-speed-factor: applies to --resource tide:FILE only") != std::string::npos);
+  const CliResult step = run_cli(curve + " --resource tide:site.csv,step=0", dir);
+  CHECK(step.exit_code == 2);
+  CHECK(step.err.find("command line: --resource: a tide's step=S") != std::string::npos);
+  CHECK_FALSE(fs::exists(fs::path(dir) / "pc.csv.tmp"));
 }

@@ -1,5 +1,6 @@
 // The values a command line gives: lists and ranges (--tsr 0.5:12:0.1), current profiles (--shear power:7),
-// which say their problem in the result, and resources (--resource weibull:2,1.5), which throw InputError.
+// which say their problem in the result, and resources (--resource weibull:2,1.5, tide:FILE,step=600), which
+// throw InputError.
 #include "harness.hpp"
 #include "hydrobem/io/profile_spec.hpp"
 #include "hydrobem/io/resource_file.hpp"
@@ -24,6 +25,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       const Resource r = io::parse_resource_spec(text, "--resource");
       fuzz::require_finite(r.shape, "Weibull shape");
       fuzz::require_finite(r.scale, "Weibull scale");
+    }
+    // A tide's spec names its constituents file (constituent_table fuzzes the file) and a step.
+    if (const auto tide = io::parse_tide_spec(text, "--resource")) {
+      fuzz::require_finite(tide->step, "tide step");
+      if (tide->file.empty()) fuzz::finding("a tide spec without a file");
     }
   });
 }

@@ -51,4 +51,14 @@ double principal_axis(const TidalCurrent& c) {
   return std::abs(c.residual) > 0.0 ? std::arg(c.residual) : 0.0;
 }
 
+TideRecord tide_record(const TidalCurrent& c, double duration, double step, double axis) {
+  TideRecord r;
+  const auto steps = static_cast<long>(std::floor(duration / step + 1e-9));
+  for (long i = 0; i <= steps; ++i) {
+    const std::complex<double> w = tidal_velocity(c, static_cast<double>(i) * step);
+    (is_flood(w, axis) ? r.flood : r.ebb).push_back(std::abs(w));
+  }
+  return r;
+}
+
 }  // namespace hydrobem

@@ -36,4 +36,15 @@ std::complex<double> tidal_velocity(const TidalCurrent& c, double t);
 // flow along it (u cos θ + v sin θ ≥ 0), ebb against it.
 double principal_axis(const TidalCurrent& c);
 
+// Flood: the flow along the axis θ (rad), u cos θ + v sin θ ≥ 0; else ebb.
+inline bool is_flood(std::complex<double> w, double axis) { return (w * std::polar(1.0, -axis)).real() >= 0.0; }
+
+// The speeds (m/s) of a record at t = 0, step, …, up to the duration, split into flood and ebb about the axis
+// (rad): each sample an equal share of the record's time.
+struct TideRecord {
+  std::vector<double> flood, ebb;
+  std::size_t samples() const { return flood.size() + ebb.size(); }
+};
+TideRecord tide_record(const TidalCurrent& c, double duration, double step, double axis);
+
 }  // namespace hydrobem

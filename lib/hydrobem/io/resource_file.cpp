@@ -84,4 +84,20 @@ Resource parse_resource_spec(const std::string& text, const std::string& option)
   return read_resource_histogram(text);
 }
 
+std::optional<TideSpec> parse_tide_spec(const std::string& text, const std::string& option) {
+  if (text.rfind("tide:", 0) != 0) return std::nullopt;
+  TideSpec t;
+  const std::string rest = text.substr(5);
+  const auto comma = rest.rfind(",step=");
+  t.file = rest.substr(0, comma);
+  if (comma != std::string::npos) {
+    const auto step = parse_number(std::string_view(rest).substr(comma + 6));
+    if (!step || !(*step >= 1.0 && *step <= 86400.0))
+      refuse(option, "a tide's step=S must be a number of seconds in [1, 86400] (got '" + text + "')");
+    t.step = *step;
+  }
+  if (t.file.empty()) refuse(option, "expected tide:FILE[,step=S] (got '" + text + "')");
+  return t;
+}
+
 }  // namespace hydrobem::io

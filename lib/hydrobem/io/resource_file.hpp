@@ -1,5 +1,6 @@
 #pragma once
 // A speed histogram of a site: CSV with header speed_mps,probability or speed_mps,hours (normalised).
+#include <optional>
 #include <string>
 
 #include "hydrobem/inflow/resource.hpp"
@@ -11,6 +12,14 @@ Resource read_resource_histogram(const std::string& path);
 // A resource as a command line names it: weibull:K,C, rayleigh:MEAN or a histogram file (read as above);
 // a malformed spec or a parameter out of range is an InputError of the "command line" naming `option`.
 Resource parse_resource_spec(const std::string& spec, const std::string& option);
+
+// power-curve's --resource tide:FILE[,step=S]: the constituents file and the record's step (s, default 600);
+// nullopt when the spec is not a tide's. A malformed one is an InputError of the "command line" naming `option`.
+struct TideSpec {
+  std::string file;
+  double step = 600.0;
+};
+std::optional<TideSpec> parse_tide_spec(const std::string& spec, const std::string& option);
 
 // The ranges of a Weibull resource's shape k and scale c (m/s) and of a Rayleigh mean (m/s), in power-curve's
 // --resource and a study's resource: beyond them the density under- or overflows and the energy is NaN.
