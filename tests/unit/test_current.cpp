@@ -222,3 +222,31 @@ TEST_CASE("sheared current power deficit at the Cp maximum matches the disc aver
     CHECK(d_u3 == Approx(-(3.0 / alpha) * (3.0 / alpha - 1.0) / 2.0 * z2).epsilon(0.05));
   }
 }
+
+// The power-weighted speed (IEC TS 62600-200; model.md §11) against the disc integral written out here in
+// the disc's angle, z = R sin φ: (1/A) ∫ r(z)³ 2√(R² − z²) dz = (2R²/A) ∫ r(R sin φ)³ cos²φ dφ over ±π/2, by
+// composite Simpson on 20 000 panels (a smooth integrand: 1e-15). The standard's bins converge to it as bins⁻².
+TEST_CASE("power-weighted speed: uniform is the hub speed, a power law its disc integral to 1e-10", "[current][pwa]") {
+  const Site site = rm1_site();
+  const double R = 10.0;
+  CHECK(power_weighted_ratio(CurrentProfile{}, site, R) == 1.0);
+  const auto disc_mean_cube = [&](const CurrentProfile& p) {
+    const int n = 20000;
+    const double h = pi / n;
+    double s = 0.0;
+    for (int k = 0; k <= n; ++k) {
+      const double phi = -0.5 * pi + k * h, r = std::pow((H + R * std::sin(phi)) / H, 3.0 / p.exponent);
+      s += (k == 0 || k == n ? 1.0 : k % 2 ? 4.0 : 2.0) * r * std::cos(phi) * std::cos(phi);
+    }
+    return 2.0 * R * R * s * h / 3.0 / (pi * R * R);
+  };
+  for (const double alpha : {7.0, 4.0, 10.0}) {
+    INFO("1/" << alpha);
+    const CurrentProfile p = power_law(alpha);
+    const double exact = std::cbrt(disc_mean_cube(p));
+    CHECK(exact < 1.0);  // the disc's lower half loses more than the upper gains
+    CHECK(power_weighted_ratio(p, site, R, 100000) == Approx(exact).epsilon(1e-10));
+    const double e1 = std::fabs(power_weighted_ratio(p, site, R, 500) - exact), e2 = std::fabs(power_weighted_ratio(p, site, R, 1000) - exact);
+    CHECK(e1 / e2 == Approx(4.0).epsilon(0.05));  // second order
+  }
+}

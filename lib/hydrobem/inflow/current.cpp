@@ -1,7 +1,9 @@
 #include "hydrobem/inflow/current.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/interp.hpp"
 
 namespace hydrobem {
@@ -51,6 +53,21 @@ double speed_ratio(const CurrentProfile& p, const Site& s, double z) {
     case ProfileKind::uniform: break;
   }
   return 1.0;
+}
+
+double power_weighted_ratio(const CurrentProfile& profile, const Site& site, double radius, int bins) {
+  if (profile.is_uniform()) return 1.0;
+  const double r2 = radius * radius;
+  // The disc's area below z (from its centre): z √(R² − z²) + R² asin(z/R) + πR²/2.
+  const auto below = [&](double z) { return z * std::sqrt(std::max(0.0, r2 - z * z)) + r2 * std::asin(std::clamp(z / radius, -1.0, 1.0)); };
+  double sum = 0.0, previous = below(-radius);
+  for (int j = 0; j < bins; ++j) {
+    const double top = radius * (-1.0 + 2.0 * (j + 1) / bins), middle = radius * (-1.0 + (2.0 * j + 1.0) / bins);
+    const double now = below(top), ratio = speed_ratio(profile, site, middle);
+    sum += ratio * ratio * ratio * (now - previous);
+    previous = now;
+  }
+  return std::cbrt(sum / (pi * r2));
 }
 
 }  // namespace hydrobem

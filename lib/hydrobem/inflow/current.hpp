@@ -27,4 +27,10 @@ std::vector<std::string> profile_problems(const CurrentProfile& profile, const S
 // free surface the surface value holds. Requires profile_problems() to be empty.
 double speed_ratio(const CurrentProfile& profile, const Site& site, double z);
 
+// The power-weighted speed over the swept disc (IEC TS 62600-200; model.md §11) as a ratio to the hub's:
+// [Σ_j r_j³ A_j / A]^{1/3} over `bins` equal-height bins across the disc of radius R, A_j the disc's exact
+// area in bin j and r_j the speed ratio at its middle (the standard's depth bins; the midpoint rule on the
+// exact strip areas converges as bins⁻²). 1 for a uniform current.
+double power_weighted_ratio(const CurrentProfile& profile, const Site& site, double radius, int bins = 1000);
+
 }  // namespace hydrobem
