@@ -92,8 +92,9 @@ std::optional<TideSpec> parse_tide_spec(const std::string& text, const std::stri
   t.file = rest.substr(0, comma);
   if (comma != std::string::npos) {
     const auto step = parse_number(std::string_view(rest).substr(comma + 6));
-    if (!step || !(*step >= 1.0 && *step <= 86400.0))
-      refuse(option, "a tide's step=S must be a number of seconds in [1, 86400] (got '" + text + "')");
+    // A minute resolves the fastest constituent (M6, 4.1 h) finely and keeps a year's record at 526 000 samples.
+    if (!step || !(*step >= 60.0 && *step <= 86400.0))
+      refuse(option, "a tide's step=S must be a number of seconds in [60, 86400] (got '" + text + "')");
     t.step = *step;
   }
   if (t.file.empty()) refuse(option, "expected tide:FILE[,step=S] (got '" + text + "')");

@@ -13,7 +13,8 @@ Resource read_resource_histogram(const std::string& path);
 // a malformed spec or a parameter out of range is an InputError of the "command line" naming `option`.
 Resource parse_resource_spec(const std::string& spec, const std::string& option);
 
-// power-curve's --resource tide:FILE[,step=S]: the constituents file and the record's step (s, default 600);
+// power-curve's --resource tide:FILE[,step=S]: the constituents file and the record's step (s, default 600, in
+// [60, 86400]);
 // nullopt when the spec is not a tide's. A malformed one is an InputError of the "command line" naming `option`.
 struct TideSpec {
   std::string file;
