@@ -9,6 +9,7 @@
 #include "hydrobem/control/power_curve.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
+#include "hydrobem/inflow/current.hpp"
 #include "hydrobem/inflow/resource.hpp"
 #include "hydrobem/inflow/tide.hpp"
 #include "hydrobem/io/constituent_file.hpp"
@@ -23,7 +24,7 @@ namespace hydrobem::cli {
 namespace {
 
 struct PowerCurveArgs {
-  std::string blade, output = "-", speeds, control = "variable-speed-pitch", tsr_design = "auto";
+  std::string blade, output = "-", speeds, control = "variable-speed-pitch", tsr_design = "auto", reference = "hub";
   double rated_power = 0.0, efficiency = 1.0, cut_in = 0.0, cut_out = 1e3;
   std::optional<std::string> rpm_range, pitch_range, resource, summary;
   std::optional<double> rpm, ebb_speed_factor;
@@ -46,15 +47,19 @@ const io::ControlNames option_names = {"--control", "--rated-power", "--efficien
                                        "--rpm-range", "--rpm", "--pitch-range", "--tsr-design"};
 
 
-// The columns of a row, in CSV order; the first 9 are always finite.
-std::vector<Column> columns() {
-  return {{"speed_mps", 4}, {"rpm", 5}, {"tsr", 4}, {"pitch_deg", 4}, {"power_W", 5}, {"thrust_N", 5},
-          {"torque_Nm", 5}, {"cp", 4}, {"ct", 4}, {"min_cavitation_margin", 4}, {"region", 0},
-          {"limits_held", 0}, {"shaft_power_W", 5}, {"converged", 0}};
+// The columns of a row, in CSV order; the first 9 are always finite. Against the power-weighted speed, the
+// first is U_PWA and the hub's speed comes last.
+std::vector<Column> columns(bool pwa) {
+  std::vector<Column> c{{pwa ? "u_pwa_mps" : "speed_mps", 4}, {"rpm", 5}, {"tsr", 4}, {"pitch_deg", 4}, {"power_W", 5}, {"thrust_N", 5},
+                        {"torque_Nm", 5}, {"cp", 4}, {"ct", 4}, {"min_cavitation_margin", 4}, {"region", 0},
+                        {"limits_held", 0}, {"shaft_power_W", 5}, {"converged", 0}};
+  if (pwa) c.push_back({"hub_speed_mps", 4});
+  return c;
 }
 
 int run(const PowerCurveArgs& a) {
-  const TableWriter writer(columns(), a.output_flags, a.output);
+  const bool pwa = a.reference == "pwa";
+  const TableWriter writer(columns(pwa), a.output_flags, a.output);
   const auto speeds = parse_list(a.speeds, "--speeds");
   for (double u : speeds) require_range(u, "--speeds", 0.0, 1e3);
   io::ControlInput in;
@@ -92,23 +97,36 @@ int run(const PowerCurveArgs& a) {
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
 
-  const PowerCurve pc = power_curve(rotor, env, speeds, s, options);
+  // The power-weighted speed over the disc (IEC TS 62600-200, model.md §11) per unit hub speed. Against it
+  // (--reference pwa) the listed speeds and the cut speeds are U_PWA: the rotor runs at U_PWA over the ratio.
+  const double ratio = power_weighted_ratio(env.profile, env.site, rotor.disc_radius());
+  std::vector<double> hub_speeds = speeds;
+  ControlSettings settings = s;
+  if (pwa) {
+    for (double& u : hub_speeds) u /= ratio;
+    settings.cut_in /= ratio, settings.cut_out /= ratio;
+  }
+  const PowerCurve pc = power_curve(rotor, env, hub_speeds, settings, options);
   const auto& points = pc.points;
+  const double axis = pwa ? ratio : 1.0;  // the table's speed per hub speed
+  PowerCurveSamples samples = pc.samples();
+  for (double& u : samples.speed) u *= axis;
+  samples.cut_in *= axis, samples.cut_out *= axis;
 
   std::string text = writer.header();
   int not_held = 0, unconverged = 0;
   for (const auto& p : points) {
-    const double cells[] = {p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
+    const double cells[] = {axis * p.speed, p.omega / rpm, p.rotor.tsr, p.pitch / deg, p.power, p.rotor.thrust, p.rotor.torque,
                             p.rotor.cp, p.rotor.ct, p.rotor.min_cavitation_margin, double(static_cast<int>(p.region)),
-                            double(p.limits_held), p.rotor.power, double(p.rotor.converged())};
+                            double(p.limits_held), p.rotor.power, double(p.rotor.converged()), p.speed};
     for (std::size_t c = 0; c < 9; ++c)
       if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite power-curve value at " + std::to_string(p.speed) + " m/s");
-    writer.append_row(text, cells);
+    writer.append_row(text, std::span<const double>(cells, writer.size()));
     not_held += p.limits_held ? 0 : 1;
     unconverged += p.rotor.converged() ? 0 : 1;
   }
   std::optional<EnergySummary> energy;
-  if (resource) energy = annual_energy(pc.samples(), *resource, s.rated_power);
+  if (resource) energy = annual_energy(samples, *resource, s.rated_power);
   // Each direction's record as a histogram of equal shares (so the energy is the record's own time average),
   // its share of the year applied after.
   EnergySummary flood, ebb;
@@ -118,9 +136,9 @@ int run(const PowerCurveArgs& a) {
       if (speeds.empty()) return EnergySummary{};
       Resource h;
       h.kind = Resource::Kind::histogram;
-      for (double u : speeds) h.speed.push_back(factor * u);
+      for (double u : speeds) h.speed.push_back(axis * factor * u);  // the record is the hub's
       h.probability.assign(speeds.size(), 1.0 / static_cast<double>(speeds.size()));
-      return annual_energy(pc.samples(), h, s.rated_power);
+      return annual_energy(samples, h, s.rated_power);
     };
     flood = energy_of(tide->flood, 1.0);
     ebb = energy_of(tide->ebb, a.ebb_speed_factor.value_or(1.0));
@@ -144,6 +162,8 @@ int run(const PowerCurveArgs& a) {
                                 {"rated_power_W", s.rated_power},
                                 {"tsr_design", pc.settings.tsr_design},
                                 {"resource", *a.resource},
+                                {"reference", a.reference},
+                                {"u_pwa_over_hub", ratio},
                                 {"probability_outside_speeds", energy->probability_outside}};
     if (s.law == ControlLaw::variable_speed_pitch) j["rated_rpm"] = pc.omega_rated / rpm;
     if (tide) {
@@ -204,6 +224,11 @@ Command add_power_curve(CLI::App& root) {
   app->add_option("--ebb-speed-factor", args->ebb_speed_factor,
                   "With a tide: the ebb's hub speed over the record's (a site whose ebb profile differs; default 1)");
   app->add_option("--summary", args->summary, "Energy summary JSON (default: a line on stderr)");
+  app->add_option("--reference", args->reference,
+                  "The curve's speed: hub, or pwa (IEC TS 62600-200's power-weighted speed over the disc for the profile; "
+                  "--speeds, --cut-in, --cut-out and a Weibull or histogram resource then are U_PWA)")
+      ->check(CLI::IsMember({"hub", "pwa"}))
+      ->default_str("hub");
   args->model.add_to(*app);
   args->inflow.add_to(*app);
   args->rotor_flags.add_to(*app);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "../support/input_files.hpp"
 #include "cli_run.hpp"
 
 using namespace hydrobem::test;
@@ -208,4 +209,53 @@ TEST_CASE("power-curve: Weibull and Rayleigh parameters whose density overflows 
     CHECK_THAT(r.err, Catch::Contains(message));
     CHECK(hydrobem::test::dir_listing(dir).empty());
   }
+}
+
+// --reference pwa (issue 20 §3): the curve against IEC TS 62600-200's power-weighted speed over the disc. The
+// ratio U_PWA/U_hub against the disc integral written out here (RM1: R 10 m, the hub 30 m above the seabed,
+// a 1/7 power law; z = R sin φ, Simpson); every row the hub-reference run's at its hub speed; a tide's energy
+// the same either way on the same rotor speeds; a uniform current changes only the column names.
+TEST_CASE("power-curve --reference pwa tabulates against the power-weighted speed of the profile", "[cli][power_curve][pwa]") {
+  const std::string dir = temp_dir("power-curve-pwa");
+  const std::string base = "power-curve " + q(source_path("blades/rm1.json")) + " --rated-power 500e3 --rpm-range 0:11.5";
+  const double R = 10.0, H = 30.0;
+  double s = 0.0;
+  const int n = 20000;
+  for (int k = 0; k <= n; ++k) {
+    const double phi = -0.5 * M_PI + k * M_PI / n, r = std::pow((H + R * std::sin(phi)) / H, 3.0 / 7.0);
+    s += (k == 0 || k == n ? 1.0 : k % 2 ? 4.0 : 2.0) * r * std::cos(phi) * std::cos(phi);
+  }
+  const double ratio = std::cbrt(2.0 * s * (M_PI / n) / 3.0 / M_PI);
+  write_text(dir + "/site.csv", "name,speed_deg_per_h,major_mps,minor_mps,inclination_deg,phase_deg\nM2,,2.2,0.1,30,45\nS2,,0.8,0.05,30,80\n");
+  const auto pwa = run_cli(base + " --shear power:7 --speeds 0.5:3:0.1 --reference pwa --resource tide:site.csv --summary pwa.json -o pwa.csv", dir);
+  INFO(pwa.err);
+  REQUIRE(pwa.exit_code == 0);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir + "/pwa.json"));
+  CHECK(j["reference"] == "pwa");
+  CHECK(j["u_pwa_over_hub"].get<double>() == Approx(ratio).epsilon(1e-6));  // 1000 bins: 1e-7
+  CHECK(ratio < 1.0);
+  const Curve c = read_curve(slurp(dir + "/pwa.csv"));
+  std::ostringstream hubs;
+  hubs.precision(17);
+  for (std::size_t i = 0; i < c.rows; ++i) {
+    CHECK(c.col.at("u_pwa_mps")[i] == Approx(j["u_pwa_over_hub"].get<double>() * c.col.at("hub_speed_mps")[i]).epsilon(1e-14));
+    hubs << (i ? "," : "") << c.col.at("hub_speed_mps")[i];
+  }
+  // The hub reference at those hub speeds: the same rotor, the same rows, the same tide energy.
+  const auto hub = run_cli(base + " --shear power:7 --speeds " + hubs.str() + " --resource tide:site.csv --summary hub.json -o hub.csv", dir);
+  REQUIRE(hub.exit_code == 0);
+  const Curve h = read_curve(slurp(dir + "/hub.csv"));
+  REQUIRE(h.rows == c.rows);
+  for (std::size_t i = 0; i < c.rows; ++i) CHECK(h.col.at("power_W")[i] == c.col.at("power_W")[i]);
+  const nlohmann::json hj = nlohmann::json::parse(slurp(dir + "/hub.json"));
+  CHECK(hj["reference"] == "hub");
+  CHECK(hj["annual_energy_MWh"].get<double>() == Approx(j["annual_energy_MWh"].get<double>()).epsilon(1e-9));
+  // Uniform: U_PWA is the hub speed.
+  const auto u_hub = run_cli(base + " --speeds 0.5:3:0.5 -o u_hub.csv", dir), u_pwa = run_cli(base + " --speeds 0.5:3:0.5 --reference pwa -o u_pwa.csv", dir);
+  REQUIRE(u_hub.exit_code == 0);
+  REQUIRE(u_pwa.exit_code == 0);
+  const Curve a = read_curve(slurp(dir + "/u_hub.csv")), b = read_curve(slurp(dir + "/u_pwa.csv"));
+  CHECK(a.col.at("speed_mps") == b.col.at("u_pwa_mps"));
+  CHECK(a.col.at("speed_mps") == b.col.at("hub_speed_mps"));
+  CHECK(a.col.at("power_W") == b.col.at("power_W"));
 }
