@@ -17,7 +17,7 @@ hydrobem_layer(geometry SOURCES hydrobem/geometry/blade.cpp hydrobem/geometry/ro
 hydrobem_layer(inflow SOURCES hydrobem/inflow/current.cpp hydrobem/inflow/resource.cpp hydrobem/inflow/tide.cpp hydrobem/inflow/waves.cpp
                DEPS hydrobem::geometry)
 hydrobem_layer(bem SOURCES hydrobem/bem/element.cpp hydrobem/bem/solve.cpp hydrobem/bem/off_axis.cpp
-               hydrobem/bem/discretisation.cpp DEPS hydrobem::inflow)
+               hydrobem/bem/discretisation.cpp hydrobem/bem/channel_disc.cpp DEPS hydrobem::inflow)
 hydrobem_layer(control SOURCES hydrobem/control/power_curve.cpp DEPS hydrobem::bem)
 hydrobem_layer(unsteady SOURCES hydrobem/unsteady/body_motion.cpp hydrobem/unsteady/channels.cpp
                hydrobem/unsteady/simulation.cpp hydrobem/unsteady/wave_sampling.cpp hydrobem/unsteady/summary.cpp hydrobem/unsteady/run.cpp DEPS hydrobem::bem OpenMP::OpenMP_CXX)

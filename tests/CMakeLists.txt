@@ -42,6 +42,7 @@ hydrobem_test(unit_tests
   unit/test_study_file.cpp
   unit/test_waves.cpp
   unit/test_tide.cpp
+  unit/test_channel_disc.cpp
   unit/test_file_access.cpp
   unit/test_error.cpp
   unit/test_json_object.cpp
