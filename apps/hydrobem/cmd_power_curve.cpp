@@ -167,6 +167,15 @@ int run(const PowerCurveArgs& a) {
                                 {"probability_outside_speeds", energy->probability_outside}};
     if (s.law == ControlLaw::variable_speed_pitch) j["rated_rpm"] = pc.omega_rated / rpm;
     if (tide) {
+      // Each direction's power-weighted speed: the cube-root of the record's mean U_PWA³, the speed whose
+      // kinetic power flux through the disc is the direction's mean.
+      const auto power_weighted = [&](const std::vector<double>& speeds, double factor) {
+        double cubes = 0.0;
+        for (double u : speeds) cubes += std::pow(ratio * factor * u, 3);
+        return speeds.empty() ? 0.0 : std::cbrt(cubes / static_cast<double>(speeds.size()));
+      };
+      j["flood_u_pwa_mps"] = power_weighted(tide->flood, 1.0);
+      j["ebb_u_pwa_mps"] = power_weighted(tide->ebb, a.ebb_speed_factor.value_or(1.0));
       j["flood_energy_MWh"] = flood_share * flood.annual_energy_Wh / 1e6;
       j["ebb_energy_MWh"] = ebb_share * ebb.annual_energy_Wh / 1e6;
       j["flood_share"] = flood_share;

@@ -146,6 +146,21 @@ TEST_CASE("tide CLI: power-curve over a tide's year equals the histogram route o
   const nlohmann::json s = nlohmann::json::parse(slurp(fs::path(dir) / "slow.json"));
   CHECK(s["flood_energy_MWh"].get<double>() == Approx(t["flood_energy_MWh"].get<double>()).epsilon(1e-12));
   CHECK(s["ebb_energy_MWh"].get<double>() < 0.8 * t["ebb_energy_MWh"].get<double>());
+  // Each direction's power-weighted speed: for M2 alone along the axis, u = a cos(ωt), the flood's is
+  // a (mean of cos³ over its half-cycle)^{1/3} = a (4 / 3π)^{1/3}; a 1/7 power law scales it by U_PWA/U_hub.
+  write_text(fs::path(dir) / "m2.csv", header + "M2,,2.0,0,30,0\n");
+  const CliResult m2 = run_cli(curve + " --resource tide:m2.csv --summary m2.json", dir);
+  REQUIRE(m2.exit_code == 0);
+  const nlohmann::json m = nlohmann::json::parse(slurp(fs::path(dir) / "m2.json"));
+  // The year holds 705.6 M2 cycles: the part cycle moves the mean cube by at most about 0.6/705, its cube root
+  // by a third of that (3e-4).
+  CHECK(m["flood_u_pwa_mps"].get<double>() == Approx(2.0 * std::cbrt(4.0 / (3.0 * hydrobem::pi))).epsilon(3e-4));
+  CHECK(m["ebb_u_pwa_mps"].get<double>() == Approx(m["flood_u_pwa_mps"].get<double>()).epsilon(3e-4));
+  CHECK(m["flood_share"].get<double>() == Approx(0.5).epsilon(1e-3));
+  const CliResult sheared = run_cli(curve + " --shear power:7 --resource tide:m2.csv --summary m2s.json", dir);
+  REQUIRE(sheared.exit_code == 0);
+  const nlohmann::json ms = nlohmann::json::parse(slurp(fs::path(dir) / "m2s.json"));
+  CHECK(ms["flood_u_pwa_mps"].get<double>() == Approx(ms["u_pwa_over_hub"].get<double>() * m["flood_u_pwa_mps"].get<double>()).epsilon(1e-12));
   // The factor belongs to a tide; a bad step is the command line's.
   const CliResult stray = run_cli(curve + " --resource rayleigh:1.5 --ebb-speed-factor 0.8", dir);
   CHECK(stray.exit_code == 2);
