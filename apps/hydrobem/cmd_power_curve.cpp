@@ -100,6 +100,7 @@ int run(const PowerCurveArgs& a) {
   // The power-weighted speed over the disc (IEC TS 62600-200, model.md §11) per unit hub speed. Against it
   // (--reference pwa) the listed speeds and the cut speeds are U_PWA: the rotor runs at U_PWA over the ratio.
   const double ratio = power_weighted_ratio(env.profile, env.site, rotor.disc_radius());
+  if (pwa && !(ratio > 0.0)) bad("--reference", "pwa needs a current over the disc: the profile gives none");
   std::vector<double> hub_speeds = speeds;
   ControlSettings settings = s;
   if (pwa) {
