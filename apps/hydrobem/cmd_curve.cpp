@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "hydrobem/inflow/current.hpp"
 #include "hydrobem/bem/solve.hpp"
 #include "hydrobem/core/constants.hpp"
 #include "hydrobem/core/error.hpp"
@@ -35,7 +36,7 @@ std::vector<Column> columns() {
           {"cq", 4}, {"power_W", 5}, {"thrust_N", 5}, {"torque_Nm", 5}, {"fy_N", 4}, {"fz_N", 4},
           {"tilt_moment_Nm", 4}, {"yaw_moment_Nm", 4}, {"root_flap_moment_range_Nm", 4},
           {"min_cavitation_margin", 4}, {"cavitating", 0}, {"converged", 0}, {"unconverged_elements", 0},
-          {"tilt_deg", 4}};
+          {"tilt_deg", 4}, {"u_pwa_mps", 4}};
 }
 
 // The grid, fastest index last: speed, TSR/rpm, pitch, yaw, tilt.
@@ -81,6 +82,8 @@ int run(const CurveArgs& a) {
   const Environment env = a.inflow.environment(lr.file);
   const Rotor& rotor = lr.rotor;
   const double R = rotor.disc_radius();
+  // IEC TS 62600-200's power-weighted speed over the swept disc for the profile, per unit hub speed (§11).
+  const double pwa_ratio = power_weighted_ratio(env.profile, env.site, R);
   const std::size_t total = g.size();
   if (total > 1'000'000'000) throw InputError("command line", "", "the grid has more than 10^9 points");
 
@@ -149,7 +152,7 @@ int run(const CurveArgs& a) {
                                   g.pitch[idx.p], g.yaw[idx.y], r.cp, r.ct, r.cq, r.power, r.thrust, r.torque, r.fy, r.fz,
                                   r.tilt_moment, r.yaw_moment, r.root_flap_moment_range,
                                   r.min_cavitation_margin, has_margin ? double(r.min_cavitation_margin < 0.0) : std::nan(""),
-                                  double(r.converged()), double(r.unconverged_elements), g.tilt[idx.t]};
+                                  double(r.converged()), double(r.unconverged_elements), g.tilt[idx.t], pwa_ratio * op.speed};
           for (std::size_t c = 0; c < 16; ++c)
             if (!std::isfinite(cells[c])) throw std::runtime_error("internal error: non-finite result at grid point " + std::to_string(start + i));
           std::string& row = rows.text[i];

@@ -12,8 +12,8 @@ using namespace hydrobem::test;
 namespace {
 const std::string curve_header =
     "speed_mps,tsr,rpm,pitch_deg,yaw_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,fy_N,fz_N,tilt_moment_Nm,yaw_moment_Nm,"
-    "root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg";
-constexpr std::size_t n_columns = 21, col_converged = 18, col_unconverged = 19;
+    "root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg,u_pwa_mps";
+constexpr std::size_t n_columns = 22, col_converged = 18, col_unconverged = 19;
 
 bool all_finite(const std::vector<std::string>& row, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {

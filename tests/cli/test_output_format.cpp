@@ -13,10 +13,10 @@ using namespace hydrobem::test;
 
 namespace {
 
-const std::string rm1 = "'" + source_path("blades/rm1.json") + "'";
+const std::string rm1 = q(source_path("blades/rm1.json"));
 const std::string curve_header =
     "speed_mps,tsr,rpm,pitch_deg,yaw_deg,cp,ct,cq,power_W,thrust_N,torque_Nm,fy_N,fz_N,tilt_moment_Nm,yaw_moment_Nm,"
-    "root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg";
+    "root_flap_moment_range_Nm,min_cavitation_margin,cavitating,converged,unconverged_elements,tilt_deg,u_pwa_mps";
 const std::string loads_header =
     "r_m,a,ap,phi_deg,alpha_deg,cl,cd,re,F,normal_force_Npm,tangential_force_Npm,inflow_speed_mps,converged,"
     "sigma,cp_min,cavitation_margin";
@@ -71,7 +71,8 @@ TEST_CASE("output off a terminal is CSV by default, byte-identical to --format c
     REQUIRE(to_file.exit_code == 0);
     CHECK(to_file.out == csv.out);
     const std::string piped = dir + "/piped.csv";
-    REQUIRE(std::system(("'" + std::string(HYDROBEM_CLI) + "' " + c.args + " </dev/null | cat > '" + piped + "'").c_str()) == 0);
+    const std::string pipe = q(HYDROBEM_CLI) + " " + c.args + " </dev/null | cat > " + q(piped);
+    REQUIRE(std::system(pipe.c_str()) == 0);
     CHECK(slurp(piped) == csv.out);
     const auto o = run_cli(c.args + " -o '" + dir + "/out.csv'");
     REQUIRE(o.exit_code == 0);

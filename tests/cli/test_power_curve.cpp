@@ -250,6 +250,11 @@ TEST_CASE("power-curve --reference pwa tabulates against the power-weighted spee
   const nlohmann::json hj = nlohmann::json::parse(slurp(dir + "/hub.json"));
   CHECK(hj["reference"] == "hub");
   CHECK(hj["annual_energy_MWh"].get<double>() == Approx(j["annual_energy_MWh"].get<double>()).epsilon(1e-9));
+  // curve reports the same U_PWA per row.
+  const auto curve = run_cli("curve " + q(source_path("blades/rm1.json")) + " --shear power:7 --speed 1,2.5 --tsr 7 -o curve.csv", dir);
+  REQUIRE(curve.exit_code == 0);
+  const Curve cv = read_curve(slurp(dir + "/curve.csv"));
+  for (std::size_t i = 0; i < cv.rows; ++i) CHECK(cv.col.at("u_pwa_mps")[i] == Approx(ratio * cv.col.at("speed_mps")[i]).epsilon(1e-6));
   // Uniform: U_PWA is the hub speed.
   const auto u_hub = run_cli(base + " --speeds 0.5:3:0.5 -o u_hub.csv", dir), u_pwa = run_cli(base + " --speeds 0.5:3:0.5 --reference pwa -o u_pwa.csv", dir);
   REQUIRE(u_hub.exit_code == 0);
