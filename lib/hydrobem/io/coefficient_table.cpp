@@ -16,8 +16,7 @@ constexpr std::size_t min_rows = 3;
 
 FitTarget read_coefficient_table(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   const std::string expected = "a header naming a tsr column and any of cp, ct, cq";
   if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected " + expected);
 

@@ -22,8 +22,7 @@ constexpr double hour = 3600.0;
 
 TidalCurrent read_constituents(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   const std::string header = "name,speed_deg_per_h,major_mps,minor_mps,inclination_deg,phase_deg";
   if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected the header " + header);
   const auto h = fields(lines[head]);

@@ -19,8 +19,7 @@ constexpr const char* header = "time_s,surge_m,sway_m,heave_m,roll_deg,pitch_deg
 
 MotionTable read_motion_table(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   if (head == lines.size()) throw InputError(path, "line 1", std::string("empty file: expected the header ") + header);
   const auto h = fields(lines[head]);
   if (!std::equal(h.begin(), h.end(), columns.begin(), columns.end()))

@@ -14,8 +14,7 @@ namespace hydrobem::io::detail {
 ParsedPolar read_polar_csv(const std::string& path, const std::string& text) {
   const auto lines = split_lines(text);
   Problems problems;
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected a header row");
 
   enum Col { alpha, cl, cd, cm, cp_min, re, ignored };

@@ -10,8 +10,7 @@ namespace hydrobem::io {
 CurrentProfile read_profile_table(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
   Problems p;
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected the header z_m,speed_mps");
   const auto h = fields(lines[head]);
   if (h.size() != 2 || lower(h[0]) != "z_m" || lower(h[1]) != "speed_mps")

@@ -11,8 +11,7 @@ namespace hydrobem::io {
 
 Resource read_resource_histogram(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   if (head == lines.size()) throw InputError(path, "line 1", "empty file: expected the header speed_mps,probability");
   const auto h = fields(lines[head]);
   if (h.size() != 2 || lower(h[0]) != "speed_mps" || (lower(h[1]) != "probability" && lower(h[1]) != "hours"))

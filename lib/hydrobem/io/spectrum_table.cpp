@@ -14,8 +14,7 @@ constexpr double omega_max = 100.0, density_max = 1e6;
 
 SpectrumTable read_spectrum_table(const std::string& path) {
   const auto lines = split_lines(read_text_file(path));
-  std::size_t head = 0;
-  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  const std::size_t head = first_content_line(lines);
   if (head == lines.size()) throw InputError(path, "line 1", std::string("empty file: expected the header ") + header);
   const auto h = fields(lines[head]);
   if (h.size() != 2 || lower(h[0]) != "omega_rad_s" || lower(h[1]) != "density_m2s")

@@ -96,4 +96,10 @@ std::string lower(std::string_view s) {
   return out;
 }
 
+std::size_t first_content_line(const std::vector<std::string>& lines) {
+  std::size_t head = 0;
+  while (head < lines.size() && tokens(lines[head]).empty()) ++head;
+  return head;
+}
+
 }  // namespace hydrobem::io

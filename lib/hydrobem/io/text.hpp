@@ -14,6 +14,8 @@ inline constexpr std::size_t max_input_bytes = std::size_t{512} << 20;
 std::string read_text_file(const std::string& path);
 
 std::vector<std::string> split_lines(const std::string& text);
+// The index of the first line with a token (a table's header), lines.size() when every line is blank.
+std::size_t first_content_line(const std::vector<std::string>& lines);
 std::vector<std::string_view> tokens(std::string_view line, std::string_view separators = " \t\r,");
 
 // Separated fields, empty ones kept, blanks around each trimmed (CSV without quoting).
